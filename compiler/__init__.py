@@ -1,0 +1,1 @@
+"""Compiler: parse .task files, validate affordances, resolve names, build the constraint graph and its projectors."""

@@ -1,0 +1,135 @@
+"""The frozen syntax tree of a `.task` file: what was written, with a span for every part."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .errors import Span
+
+
+@dataclass(frozen=True)
+class Name:
+    """A possibly dotted name (`ur5`, `table.top`, `door.hinge`, pattern `box.*`) as written."""
+
+    parts: tuple[str, ...]
+    span: Span
+
+    @property
+    def text(self) -> str:
+        return ".".join(self.parts)
+
+
+@dataclass(frozen=True)
+class Number:
+    """A number in SI units: an angle written `90 deg` is stored in radians."""
+
+    value: float
+    span: Span
+
+
+@dataclass(frozen=True)
+class Pose:
+    """`at (x, y, z)` [m], optionally `rpy (r, p, y)` [rad] or `quat (qx, qy, qz, qw)`."""
+
+    xyz: tuple[Number, Number, Number]
+    rpy: tuple[Number, Number, Number] | None
+    quat: tuple[Number, Number, Number, Number] | None
+    span: Span
+
+
+@dataclass(frozen=True)
+class Import:
+    path: str  # as written, relative to the .task file
+    span: Span
+
+
+@dataclass(frozen=True)
+class Placed:
+    """`<model> at <pose>`: a robot's base, an environment's or an object's full pose."""
+
+    model: Name
+    pose: Pose
+    span: Span
+
+
+@dataclass(frozen=True)
+class OnSurface:
+    """`<object> on <env>.<surface> at (x, y) [yaw a]`: x, y [m] in the surface frame, yaw [rad]."""
+
+    object: Name
+    surface: Name
+    x: Number
+    y: Number
+    yaw: Number | None
+    span: Span
+
+
+@dataclass(frozen=True)
+class JointValue:
+    """`<model>.<joint> = value` (rad or m)."""
+
+    joint: Name
+    value: Number
+    span: Span
+
+
+@dataclass(frozen=True)
+class RobotConfig:
+    """`<robot> config <name>` (an SRDF group state) or `<robot> free` (config is None)."""
+
+    robot: Name
+    config: Name | None
+    span: Span
+
+
+SceneItem = Placed | OnSurface | JointValue | RobotConfig
+
+
+@dataclass(frozen=True)
+class GraspRule:
+    """`allow|forbid <gripper pattern> grasps <handle pattern>`; `*` matches any part of a name."""
+
+    allow: bool
+    gripper: Name
+    handle: Name
+    span: Span
+
+
+@dataclass(frozen=True)
+class Probability:
+    """`<kind> <p>` (kind among transit, transfer, grasp, release) or `"<edge name>" <p>`."""
+
+    kind: str | None
+    edge: str | None
+    value: Number
+    span: Span
+
+
+@dataclass(frozen=True)
+class Setting:
+    """A planner setting: `seed 3`, `time_limit 30 s`, `iterations 5000`, `step 0.3`."""
+
+    key: Name
+    value: Number
+    span: Span
+
+
+@dataclass(frozen=True)
+class Section:
+    """Where a block (`scene { ... }`) was written, for errors about a whole block."""
+
+    keyword: str
+    span: Span
+
+
+@dataclass(frozen=True)
+class TaskFile:
+    path: str
+    text: str
+    imports: tuple[Import, ...]
+    scene: tuple[SceneItem, ...]
+    goal: tuple[SceneItem, ...]
+    rules: tuple[GraspRule, ...]
+    probabilities: tuple[Probability, ...]
+    settings: tuple[Setting, ...]
+    sections: tuple[Section, ...]

@@ -1,0 +1,1 @@
+"""Runtime: composite model, constraints and solver, constraint graph, constrained RRT, plan file, recorder."""

@@ -1,0 +1,52 @@
+"""Collision checking per set of allowed contacts: one GeometryData per set, pairs switched off in it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from .scene import Scene
+
+
+class CollisionChecker:
+    """`free(q, allowed)`: no active pair collides; `allowed` is a frozenset of geometry-name pairs."""
+
+    def __init__(self, scene: Scene):
+        self.scene = scene
+        self.model, self.geom = scene.model, scene.collision
+        self.data = self.model.createData()
+        self._datas: dict[frozenset, pin.GeometryData] = {}
+        self._pair_index = {}
+        for k, cp in enumerate(self.geom.collisionPairs):
+            a = self.geom.geometryObjects[cp.first].name
+            b = self.geom.geometryObjects[cp.second].name
+            self._pair_index[(a, b)] = k
+            self._pair_index[(b, a)] = k
+        self.checks = 0
+
+    def _geometry_data(self, allowed: frozenset) -> pin.GeometryData:
+        gd = self._datas.get(allowed)
+        if gd is None:
+            gd = pin.GeometryData(self.geom)
+            for pair in allowed:
+                k = self._pair_index.get(pair)
+                if k is not None:
+                    gd.deactivateCollisionPair(k)
+            self._datas[allowed] = gd
+        return gd
+
+    def free(self, q: np.ndarray, allowed: frozenset = frozenset()) -> bool:
+        self.checks += 1
+        gd = self._geometry_data(allowed)
+        return not pin.computeCollisions(self.model, self.data, self.geom, gd, q, True)
+
+    def colliding_pairs(self, q: np.ndarray, allowed: frozenset = frozenset()) -> list[tuple[str, str]]:
+        """Every colliding active pair by geometry names (for reports and `plan verify`)."""
+        gd = self._geometry_data(allowed)
+        pin.computeCollisions(self.model, self.data, self.geom, gd, q, False)
+        out = []
+        for k, res in enumerate(gd.collisionResults):
+            if gd.activeCollisionPairs[k] and res.isCollision():
+                cp = self.geom.collisionPairs[k]
+                out.append((self.geom.geometryObjects[cp.first].name, self.geom.geometryObjects[cp.second].name))
+        return out

@@ -1,0 +1,182 @@
+"""Numerical constraints f(q) = rhs with analytic Jacobians: relative pose (grasp), placement, locked joint."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Sequence
+
+import numpy as np
+import pinocchio as pin
+
+_FLIP = pin.SE3(pin.utils.rotate("x", np.pi), np.zeros(3))  # turns an outward contact normal inward
+
+
+class Kinematics:
+    """Forward kinematics and frame Jacobians of one configuration, computed once for every constraint."""
+
+    def __init__(self, model: pin.Model):
+        self.model = model
+        self.data = model.createData()
+        self.q: np.ndarray | None = None
+        self._jacobians = False
+
+    def update(self, q: np.ndarray, jacobians: bool) -> None:
+        if jacobians:
+            pin.computeJointJacobians(self.model, self.data, q)  # also forward kinematics
+        else:
+            pin.forwardKinematics(self.model, self.data, q)
+        pin.updateFramePlacements(self.model, self.data)
+        self.q, self._jacobians = q, jacobians
+
+    def placement(self, frame: int) -> pin.SE3:
+        return self.data.oMf[frame]
+
+    def local_jacobian(self, frame: int) -> np.ndarray:
+        """Body Jacobian (6, nv) of `frame`: [linear; angular] velocity in the frame itself."""
+        return pin.getFrameJacobian(self.model, self.data, frame, pin.LOCAL)
+
+
+class Constraint(ABC):
+    """f(q) of `dim` rows. Fixed constraints hold `rhs`; leaf-parameterised ones read it from a configuration."""
+
+    name: str
+    dim: int
+    leaf: bool = False
+    angular_rows: tuple[int, ...] = ()  # rows compared modulo 2*pi
+
+    def __init__(self, name: str, leaf: bool = False, rhs: Sequence[float] | None = None):
+        self.name = name
+        self.leaf = leaf
+        self.rhs = np.zeros(self.dim) if rhs is None else np.asarray(rhs, dtype=float)
+
+    @abstractmethod
+    def value(self, kin: Kinematics) -> np.ndarray:
+        """f(q), shape (dim,)."""
+
+    @abstractmethod
+    def jacobian(self, kin: Kinematics) -> np.ndarray:
+        """df/dq on the tangent space, shape (dim, nv)."""
+
+    def error(self, value: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        e = value - rhs
+        for r in self.angular_rows:
+            e[r] = (e[r] + np.pi) % (2 * np.pi) - np.pi
+        return e
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.name!r}{', leaf' if self.leaf else ''})"
+
+
+class RelativePose(Constraint):
+    """log6(target⁻¹ · a⁻¹ · b) on the rows of `mask`: frame b at pose `target` in frame a (grasp, pregrasp)."""
+
+    def __init__(self, name: str, frame_a: int, frame_b: int, target: pin.SE3, mask: Sequence[bool],
+                 leaf: bool = False):
+        self.rows = np.flatnonzero(np.asarray(mask, dtype=bool))
+        self.dim = len(self.rows)
+        super().__init__(name, leaf)
+        self.frame_a, self.frame_b, self.target_inv = frame_a, frame_b, target.inverse()
+
+    def _relative(self, kin: Kinematics) -> pin.SE3:
+        return kin.placement(self.frame_a).actInv(kin.placement(self.frame_b))
+
+    def value(self, kin: Kinematics) -> np.ndarray:
+        return pin.log6(self.target_inv * self._relative(kin)).vector[self.rows]
+
+    def jacobian(self, kin: Kinematics) -> np.ndarray:
+        m = self._relative(kin)
+        jb = kin.local_jacobian(self.frame_b)
+        ja = kin.local_jacobian(self.frame_a)
+        body = jb - m.inverse().action @ ja  # (6, nv) body velocity of a⁻¹·b
+        return (pin.Jlog6(self.target_inv * m) @ body)[self.rows]
+
+
+def _rotation_derivatives(r: np.ndarray, jac: np.ndarray):
+    """d(position), d(x axis), d(z axis) of a frame of rotation r, from its body Jacobian; each (3, nv)."""
+    jv, jw = jac[:3], jac[3:]
+    dp = r @ jv
+    dx = np.outer(r[:, 1], jw[2]) - np.outer(r[:, 2], jw[1])
+    dz = np.outer(r[:, 0], jw[1]) - np.outer(r[:, 1], jw[0])
+    return dp, dx, dz
+
+
+class _SurfaceRelative(Constraint):
+    """Pose of an object's contact frame (normal flipped inward) in an environment surface frame."""
+
+    def __init__(self, name: str, object_frame: int, surface_frame: int, leaf: bool,
+                 rhs: Sequence[float] | None = None):
+        super().__init__(name, leaf, rhs)
+        self.object_frame, self.surface_frame = object_frame, surface_frame
+
+    def _relative(self, kin: Kinematics) -> pin.SE3:
+        return kin.placement(self.surface_frame).actInv(kin.placement(self.object_frame) * _FLIP)
+
+    def _derivatives(self, kin: Kinematics):
+        m = self._relative(kin)
+        jo = kin.local_jacobian(self.object_frame)
+        js = kin.local_jacobian(self.surface_frame)
+        o_in_s = kin.placement(self.surface_frame).actInv(kin.placement(self.object_frame))
+        body = _FLIP.inverse().action @ (jo - o_in_s.inverse().action @ js)  # (6, nv)
+        return m, _rotation_derivatives(m.rotation, body)
+
+
+class Placement(_SurfaceRelative):
+    """Contact frame on the surface plane, normals opposed: [height, zx, zy] = rhs (3 fixed rows)."""
+
+    dim = 3
+
+    def value(self, kin: Kinematics) -> np.ndarray:
+        m = self._relative(kin)
+        return np.array([m.translation[2], m.rotation[0, 2], m.rotation[1, 2]])
+
+    def jacobian(self, kin: Kinematics) -> np.ndarray:
+        _, (dp, _, dz) = self._derivatives(kin)
+        return np.vstack([dp[2], dz[0], dz[1]])
+
+
+class PlacementComplement(_SurfaceRelative):
+    """Where on the surface the object rests: [x, y, yaw] in the surface frame (3 leaf-parameterised rows)."""
+
+    dim = 3
+    angular_rows = (2,)
+
+    def __init__(self, name: str, object_frame: int, surface_frame: int):
+        super().__init__(name, object_frame, surface_frame, leaf=True)
+
+    def value(self, kin: Kinematics) -> np.ndarray:
+        m = self._relative(kin)
+        r = m.rotation
+        return np.array([m.translation[0], m.translation[1], np.arctan2(r[1, 0], r[0, 0])])
+
+    def jacobian(self, kin: Kinematics) -> np.ndarray:
+        m, (dp, dx, _) = self._derivatives(kin)
+        r = m.rotation
+        n2 = r[0, 0] ** 2 + r[1, 0] ** 2
+        dyaw = (r[0, 0] * dx[1] - r[1, 0] * dx[0]) / n2
+        return np.vstack([dp[0], dp[1], dyaw])
+
+
+class LockedJoint(Constraint):
+    """A joint's value kept (leaf-parameterised): 1-dof revolute/prismatic, or the angle of a continuous joint."""
+
+    def __init__(self, name: str, model: pin.Model, joint: int):
+        j = model.joints[joint]
+        self.idx_q, self.idx_v, self.nq = j.idx_q, j.idx_v, j.nq
+        if j.nv != 1 or j.nq not in (1, 2):
+            raise ValueError(f"joint {model.names[joint]!r}: only 1-dof joints can be locked")
+        self.dim = 1
+        if self.nq == 2:
+            self.angular_rows = (0,)
+        super().__init__(name, leaf=True)
+        self.nv = model.nv
+
+    def value(self, kin: Kinematics) -> np.ndarray:
+        q = kin.q
+        if self.nq == 2:
+            return np.array([np.arctan2(q[self.idx_q + 1], q[self.idx_q])])
+        return q[self.idx_q : self.idx_q + 1].copy()
+
+    def jacobian(self, kin: Kinematics) -> np.ndarray:
+        jac = np.zeros((1, self.nv))
+        jac[0, self.idx_v] = 1.0
+        return jac

@@ -1,0 +1,237 @@
+"""The constrained RRT through the constraint graph (Algorithm 6.2 with the extension of Algorithm 4.2)."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+
+from .collision import CollisionChecker
+from .graph import Transition
+from .observer import Observer
+from .problem import PlannerSettings, Problem
+from .roadmap import Node, Segment, Tree
+from .sampling import sample_configuration
+from .shortcut import shortcut
+from .statistics import exploration_stats
+from .steering import Steering
+
+START, GOAL = 0, 1
+
+
+@dataclass
+class PlanResult:
+    solved: bool
+    segments: list[Segment]
+    stats: dict
+    trees: tuple[Tree, Tree] = field(repr=False, default=None)
+
+
+class Planner:
+    """Grows a tree from the start and one from the goal, per state, along transitions drawn by probability."""
+
+    def __init__(self, problem: Problem, settings: PlannerSettings, observer: Observer | None = None):
+        self.problem = problem
+        self.settings = settings
+        self.observer = observer or Observer()
+        self.rng = np.random.default_rng(settings.seed)
+        self.model = problem.scene.model
+        self.checker = CollisionChecker(problem.scene)
+        self.steer = Steering(self.model, self.checker)
+        self.trees = (Tree(START, problem.weights), Tree(GOAL, problem.weights))
+        self.counters = {"extensions": 0, "extension_failures": 0, "projection_failures": 0, "connections": 0}
+
+    # -- the loop ----------------------------------------------------------------------------------------
+    def solve(self) -> PlanResult:
+        t0 = time.perf_counter()
+        self.observer.on_start(self.problem)
+        self._add_root(START, self.problem.q_start, self.problem.start_state)
+        self._add_goal_roots()
+        found = self._connect_roots()
+        iteration = 0
+        while found is None and iteration < self.settings.max_iterations:
+            if time.perf_counter() - t0 > self.settings.time_limit:
+                break
+            iteration += 1
+            found = self._one_step(iteration)
+            self.observer.on_iteration(iteration, self.trees)
+        planning_time = time.perf_counter() - t0
+        segments = self._solution(*found) if found else []
+        if found:
+            segments = shortcut(self.steer, self.problem.graph, segments, self.rng,
+                                self.settings.shortcut_iterations)
+        stats = exploration_stats(self.trees)
+        stats.update(self.counters, planning_time_s=planning_time, iterations=iteration,
+                     total_time_s=time.perf_counter() - t0, collision_checks=self.checker.checks)
+        result = PlanResult(found is not None, segments, stats, self.trees)
+        self.observer.on_finish(result)
+        return result
+
+    def _one_step(self, iteration: int):
+        q_rand = sample_configuration(self.model, self.rng)
+        for tree in self.trees:
+            for state_name in tree.states():
+                state = self.problem.graph.by_name[state_name]
+                near = tree.nearest(state_name, q_rand)
+                transitions = self.problem.graph.transitions[state_name]
+                t = transitions[self.rng.choice(len(transitions), p=self.problem.graph.probabilities(state))]
+                new = self._extend(tree, near, t, q_rand)
+                if new is not None:
+                    self.observer.on_extend(iteration, tree, new)
+                    found = self._connect(tree, new)
+                    if found:
+                        return found
+        return None
+
+    # -- roots ---------------------------------------------------------------------------------------------
+    def _add_root(self, tree_index: int, q: np.ndarray, state) -> int:
+        tree = self.trees[tree_index]
+        node = Node(q, state, self.steer.leaf_key(state, q), None, ())
+        idx = tree.add(node)
+        self.observer.on_extend(0, tree, idx)
+        return idx
+
+    def _add_goal_roots(self) -> None:
+        goal = self.problem.goal
+        if goal.fully_specified:
+            self._add_root(GOAL, goal.template.copy(), goal.state)
+            return
+        cs = self.steer.constraint_set(goal.state.constraints + goal.state.leaf_constraints)
+        rhs = cs.rhs_from(goal.template)
+        added = 0
+        for _ in range(200 * self.settings.goal_samples):
+            q = np.where(goal.free, sample_configuration(self.model, self.rng), goal.template)
+            q = cs.project(q, rhs)
+            if q is not None and self.checker.free(q, goal.state.allowed_contacts):
+                self._add_root(GOAL, q, goal.state)
+                added += 1
+                if added == self.settings.goal_samples:
+                    return
+
+    def _connect_roots(self):
+        for j in range(len(self.trees[GOAL].nodes)):
+            found = self._connect(self.trees[GOAL], j)
+            if found:
+                return found
+        return None
+
+    # -- extension (Algorithm 4.2 along a transition) -----------------------------------------------------
+    def _extend(self, tree: Tree, near: int, transition: Transition, q_rand: np.ndarray) -> int | None:
+        self.counters["extensions"] += 1
+        node = tree.nodes[near]
+        q_prev, segments = node.q, []
+        for k, edge in enumerate(transition.edges):
+            cs = self.steer.constraint_set(edge.target_constraints)
+            q_target = cs.project(q_rand if k == 0 else q_prev, cs.rhs_from(q_prev))
+            if q_target is None:
+                self.counters["projection_failures"] += 1
+                return None
+            loop = edge.source is edge.target
+            if loop and self.steer.max_motion(q_prev, q_target) > self.settings.step:
+                q_target = self._towards(q_prev, q_target, edge)
+                if q_target is None:
+                    return None
+            configs, complete = self.steer.path(q_prev, q_target, edge)
+            if not complete:
+                if k == 0 and len(configs) > 1:  # partial progress stays in the source leaf
+                    return self._add(tree, near, configs[-1], edge.source, [self._in_leaf(edge, configs)])
+                self.counters["extension_failures"] += 1
+                return None
+            segments.append(Segment(edge, configs))
+            q_prev = q_target
+        return self._add(tree, near, q_prev, transition.target, segments)
+
+    def _in_leaf(self, edge, configs) -> Segment:
+        """A motion that did not leave its source state, labelled with that state's loop edge when it keeps
+        the same constraints."""
+        loop = self.problem.graph.loop_edge(edge.source)
+        if loop is not None and {id(c) for c in loop.path_constraints} == {id(c) for c in edge.path_constraints}:
+            edge = loop
+        return Segment(edge, configs)
+
+    def _towards(self, q0: np.ndarray, q1: np.ndarray, edge):
+        """The point at `step` from q0 towards q1, projected back on the edge's path constraints."""
+        t = self.settings.step / self.steer.max_motion(q0, q1)
+        cs = self.steer.constraint_set(edge.path_constraints)
+        return cs.project(pin.interpolate(self.model, q0, q1, t), cs.rhs_from(q0))
+
+    def _add(self, tree: Tree, parent: int, q: np.ndarray, state, segments) -> int:
+        node = Node(q, state, self.steer.leaf_key(state, q), parent, tuple(segments))
+        return tree.add(node)
+
+    # -- connection ---------------------------------------------------------------------------------------
+    def _connect(self, tree: Tree, new: int):
+        """Try to join node `new` to the other tree: in the same leaf, or through one transition."""
+        graph = self.problem.graph
+        other = self.trees[1 - tree.index]
+        node = tree.nodes[new]
+        for other_name in other.states():
+            other_state = graph.by_name[other_name]
+            if tree.index == START:
+                candidates = self._transitions_between(node.state, other_state)
+            else:
+                candidates = self._transitions_between(other_state, node.state)
+            for transition in candidates:
+                j = other.nearest(other_name, node.q, self._leaf_filter(transition, node), np.inf)
+                if j is None:
+                    continue
+                found = self._try_join(new, j, transition) if tree.index == START else self._try_join(
+                    j, new, transition)
+                if found:
+                    return found
+        return None
+
+    @staticmethod
+    def _leaf_filter(transition, node):
+        """Loops join only nodes of the same leaf; transitions may join any leaf of the target state."""
+        return node.leaf if transition.edges[0].source is transition.edges[-1].target else None
+
+    def _transitions_between(self, a_state, b_state) -> list[Transition]:
+        return [t for t in self.problem.graph.transitions[a_state.name] if t.target is b_state]
+
+    def _try_join(self, a: int, b: int, transition: Transition):
+        """Build the transition's path from node a of the start tree exactly to node b of the goal tree."""
+        self.counters["connections"] += 1
+        qa, qb = self.trees[START].nodes[a].q, self.trees[GOAL].nodes[b].q
+        edges = transition.edges
+        last_path = {id(c) for c in edges[-1].path_constraints}
+        q_prev, segments = qa, []
+        for k, edge in enumerate(edges):
+            if k == len(edges) - 1:
+                q_next = qb
+            else:
+                q_next = self._waypoint(edge, edges[k + 1], q_prev, qb, last_path)
+                if q_next is None:
+                    return None
+            configs, complete = self.steer.path(q_prev, q_next, edge)
+            if not complete:
+                return None
+            segments.append(Segment(edge, configs))
+            q_prev = q_next
+        return a, b, segments
+
+    def _waypoint(self, edge, next_edge, q_prev, qb, last_path):
+        """Waypoint after `edge`: its target constraints from q_prev and, when the next edge keeps the same
+        leaf as the final one, that leaf read at qb."""
+        cs = self.steer.constraint_set(edge.target_constraints)
+        q = cs.project(q_prev, cs.rhs_from(q_prev))
+        if q is None:
+            return None
+        if {id(c) for c in next_edge.path_constraints} == last_path:
+            both = self.steer.constraint_set(edge.target_constraints + next_edge.path_constraints)
+            rhs = both.rhs_from(q_prev)[: len(edge.target_constraints)] + self.steer.constraint_set(
+                next_edge.path_constraints).rhs_from(qb)
+            q = both.project(q, rhs)
+        return q
+
+    # -- solution -----------------------------------------------------------------------------------------
+    def _solution(self, a: int, b: int, joining: list[Segment]) -> list[Segment]:
+        start, goal = self.trees
+        forward = start.path_to_root(a) + joining
+        backward = goal.path_to_root(b)
+        reverse = {e.name: e for e in self.problem.graph.edges}
+        for seg in reversed(backward):
+            forward.append(Segment(reverse[seg.edge.reverse], seg.configurations[::-1].copy()))
+        return forward

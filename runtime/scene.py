@@ -1,0 +1,155 @@
+"""The composite scene: robots, objects and environments merged into one pinocchio model with coal geometry."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+IDENTITY_POSE = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+
+
+@dataclass(frozen=True)
+class ModelSpec:
+    """One model of the scene, as the plan file records it (`scene.models`)."""
+
+    name: str
+    kind: str  # robot | object | environment
+    urdf: str  # absolute path
+    srdf: str | None
+    root_joint: str  # fixed | freeflyer | planar
+    placement: tuple[float, ...] = IDENTITY_POSE  # [x, y, z, qx, qy, qz, qw] of the root in the world
+    prefix: str = ""
+
+    def to_json(self) -> dict:
+        return {"name": self.name, "kind": self.kind, "urdf": self.urdf, "srdf": self.srdf,
+                "root_joint": self.root_joint, "placement": list(self.placement), "prefix": self.prefix}
+
+    @staticmethod
+    def from_json(d: dict) -> ModelSpec:
+        return ModelSpec(d["name"], d["kind"], d["urdf"], d["srdf"], d["root_joint"],
+                         tuple(d["placement"]), d["prefix"])
+
+
+@dataclass(frozen=True)
+class FrameSpec:
+    """An operational frame the compiler adds: `name` at `pose` [XYZQUAT] in frame `parent` (prefixed name)."""
+
+    name: str
+    parent: str
+    pose: tuple[float, ...]
+
+
+def pose_to_se3(pose: Sequence[float]) -> pin.SE3:
+    return pin.XYZQUATToSE3(np.asarray(pose, dtype=float))
+
+
+def se3_to_pose(m: pin.SE3) -> tuple[float, ...]:
+    return tuple(float(v) for v in pin.SE3ToXYZQUAT(m))
+
+
+def _root_joint(kind: str):
+    return {"fixed": None, "freeflyer": pin.JointModelFreeFlyer(), "planar": pin.JointModelPlanar()}[kind]
+
+
+def _load(spec: ModelSpec, package_dirs: Sequence[str]):
+    """Load one URDF with its root joint, SRDF-filtered self-collision pairs and prefixed names."""
+    root = _root_joint(spec.root_joint)
+    kwargs = {"package_dirs": list(package_dirs)}
+    if root is not None:
+        kwargs["root_joint"] = root
+        kwargs["root_joint_name"] = "root_joint"
+    model, coll, vis = pin.buildModelsFromUrdf(spec.urdf, **kwargs)
+    for g in coll.geometryObjects:
+        if isinstance(g.geometry, pin.coal.BVHModelBase):
+            g.geometry.buildConvexHull(True, "Qt")  # a real hull, see DESIGN facts
+            g.geometry = g.geometry.convex
+    coll.addAllCollisionPairs()
+    if spec.srdf:
+        pin.removeCollisionPairs(model, coll, spec.srdf)
+    _remove_rigid_pairs(model, coll, adjacent=spec.srdf is None)
+    _prefix(model, coll, vis, spec.prefix)
+    return model, coll, vis
+
+
+def _remove_rigid_pairs(model: pin.Model, coll: pin.GeometryModel, adjacent: bool) -> None:
+    """Drop pairs that cannot move relative to each other (same joint) and, without an SRDF, adjacent links."""
+    keep = []
+    for cp in coll.collisionPairs:
+        ja = coll.geometryObjects[cp.first].parentJoint
+        jb = coll.geometryObjects[cp.second].parentJoint
+        if ja == jb:
+            continue
+        if adjacent and (model.parents[ja] == jb or model.parents[jb] == ja):
+            continue
+        keep.append(cp)
+    coll.removeAllCollisionPairs()
+    for cp in keep:
+        coll.addCollisionPair(cp)
+
+
+def _prefix(model, coll, vis, prefix: str) -> None:
+    if not prefix:
+        return
+    for i in range(1, model.njoints):
+        model.names[i] = prefix + model.names[i]
+    for i in range(len(model.frames)):
+        model.frames[i].name = prefix + model.frames[i].name
+    for g in coll.geometryObjects:
+        g.name = prefix + g.name
+    for g in vis.geometryObjects:
+        g.name = prefix + g.name
+
+
+class Scene:
+    """A composite model: `model` (pin.Model), `collision` and `visual` (pin.GeometryModel), model ranges."""
+
+    def __init__(self, specs: Sequence[ModelSpec], package_dirs: Sequence[str],
+                 frames: Sequence[FrameSpec] = ()):
+        self.specs = tuple(specs)
+        self.package_dirs = tuple(package_dirs)
+        model = pin.buildModelFromXML('<robot name="world"><link name="world"/></robot>')
+        coll, vis = pin.GeometryModel(), pin.GeometryModel()
+        self.geometry_owner: dict[str, str] = {}  # geometry name -> model name
+        for spec in self.specs:
+            m, c, v = _load(spec, package_dirs)
+            for g in c.geometryObjects:
+                self.geometry_owner[g.name] = spec.name
+            placement = pose_to_se3(spec.placement) if spec.root_joint == "fixed" else pin.SE3.Identity()
+            previous = model
+            model, coll = pin.appendModel(previous, m, coll, c, 0, placement)
+            _, vis = pin.appendModel(previous, m, vis, v, 0, placement)
+        self.model, self.collision, self.visual = model, coll, vis
+        for f in frames:
+            self.add_frame(f)
+        self.data = self.model.createData()
+
+    # -- construction helpers ------------------------------------------------------------------------------
+    def add_frame(self, f: FrameSpec) -> int:
+        parent = self.frame_id(f.parent)
+        pf = self.model.frames[parent]
+        placement = pf.placement * pose_to_se3(f.pose)
+        return self.model.addFrame(pin.Frame(f.name, pf.parentJoint, parent, placement, pin.FrameType.OP_FRAME))
+
+    def frame_id(self, name: str) -> int:
+        fid = self.model.getFrameId(name)
+        if fid >= self.model.nframes:  # pinocchio returns nframes for unknown names
+            raise KeyError(name)
+        return fid
+
+    def joint_id(self, name: str) -> int:
+        jid = self.model.getJointId(name)
+        if jid >= self.model.njoints:
+            raise KeyError(name)
+        return jid
+
+    # -- queries -------------------------------------------------------------------------------------------
+    def joints(self) -> list[tuple[str, int, int, int]]:
+        """(name, idx_q, nq, idx_v) for every joint but the universe, in configuration order."""
+        m = self.model
+        return [(m.names[j], m.joints[j].idx_q, m.joints[j].nq, m.joints[j].idx_v) for j in range(1, m.njoints)]
+
+    def neutral(self) -> np.ndarray:
+        return pin.neutral(self.model)

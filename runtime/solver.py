@@ -1,0 +1,89 @@
+"""Projection onto a constraint set (Algorithm 4.1): damped Gauss-Newton on the Lie group with line search."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from .constraints import Constraint, Kinematics
+
+
+@dataclass(frozen=True)
+class SolverSettings:
+    tolerance: float = 1e-5  # on the infinity norm of the error
+    max_iterations: int = 40
+    damping: float = 1e-6
+    max_step: float = 0.5  # [rad or m] largest tangent step per iteration (infinity norm)
+
+
+class ConstraintSet:
+    """Constraints solved together; the right-hand side is one array per constraint."""
+
+    def __init__(self, kin: Kinematics, constraints: Sequence[Constraint], settings: SolverSettings | None = None):
+        self.kin = kin
+        self.model = kin.model
+        self.constraints = tuple(constraints)
+        self.dim = sum(c.dim for c in self.constraints)
+        self.settings = settings or SolverSettings()
+        self.lower = self.model.lowerPositionLimit.copy()
+        self.upper = self.model.upperPositionLimit.copy()
+
+    # -- right-hand sides --------------------------------------------------------------------------------
+    def rhs_from(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
+        """Fixed constraints keep their rhs; leaf ones take f(q): the leaf q lies in."""
+        if not any(c.leaf for c in self.constraints):
+            return tuple(c.rhs for c in self.constraints)
+        self.kin.update(q, jacobians=False)
+        return tuple(c.value(self.kin) if c.leaf else c.rhs for c in self.constraints)
+
+    # -- evaluation --------------------------------------------------------------------------------------
+    def error(self, q: np.ndarray, rhs: Sequence[np.ndarray], jacobians: bool = False):
+        """Error (dim,) at q and, when asked, the Jacobian (dim, nv)."""
+        self.kin.update(q, jacobians)
+        errs = [c.error(c.value(self.kin), r) for c, r in zip(self.constraints, rhs, strict=True)]
+        e = np.concatenate(errs) if errs else np.zeros(0)
+        if not jacobians:
+            return e, None
+        jac = np.vstack([c.jacobian(self.kin) for c in self.constraints]) if errs else np.zeros((0, self.model.nv))
+        return e, jac
+
+    def satisfied(self, q: np.ndarray, rhs: Sequence[np.ndarray], tolerance: float | None = None) -> bool:
+        e, _ = self.error(q, rhs)
+        return e.size == 0 or float(np.max(np.abs(e))) <= (tolerance or 10 * self.settings.tolerance)
+
+    # -- projection --------------------------------------------------------------------------------------
+    def project(self, q0: np.ndarray, rhs: Sequence[np.ndarray]) -> np.ndarray | None:
+        """A configuration near q0 satisfying the set, or None when Newton does not converge."""
+        s = self.settings
+        q = q0.copy()
+        if self.dim == 0:
+            return q
+        e, jac = self.error(q, rhs, jacobians=True)
+        norm = float(e @ e)
+        for _ in range(s.max_iterations):
+            if float(np.max(np.abs(e))) <= s.tolerance:
+                return q
+            jjt = jac @ jac.T
+            jjt[np.diag_indices_from(jjt)] += s.damping
+            dq = -jac.T @ np.linalg.solve(jjt, e)
+            big = float(np.max(np.abs(dq)))
+            if big > s.max_step:
+                dq *= s.max_step / big
+            q, e, jac, norm = self._line_search(q, dq, rhs, norm)
+            if q is None:
+                return None
+        return q if float(np.max(np.abs(e))) <= s.tolerance else None
+
+    def _line_search(self, q, dq, rhs, norm):
+        alpha = 1.0
+        for _ in range(4):
+            trial = np.clip(pin.integrate(self.model, q, alpha * dq), self.lower, self.upper)
+            e, jac = self.error(trial, rhs, jacobians=True)
+            trial_norm = float(e @ e)
+            if trial_norm < norm:
+                return trial, e, jac, trial_norm
+            alpha *= 0.5
+        return None, None, None, norm

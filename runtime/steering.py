@@ -1,0 +1,65 @@
+"""Paths along an edge: interpolate, project every step on the path constraints, check continuity and collisions."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import pinocchio as pin
+
+from .collision import CollisionChecker
+from .constraints import Constraint, Kinematics
+from .graph import Edge, State
+from .solver import ConstraintSet, SolverSettings
+
+RESOLUTION = 0.04  # [rad or m] largest joint motion between two interpolated configurations
+CONTINUITY = 0.05  # [rad or m] largest joint motion allowed after projection (the plan file's density)
+LEAF_DIGITS = 4  # leaf keys are right-hand sides rounded to 1e-4
+
+
+class Steering:
+    """Builds constraint sets once per constraint tuple and paths between configurations."""
+
+    def __init__(self, model: pin.Model, checker: CollisionChecker, solver: SolverSettings | None = None):
+        self.model = model
+        self.kin = Kinematics(model)
+        self.checker = checker
+        self.solver = solver or SolverSettings()
+        self._sets: dict[tuple[int, ...], ConstraintSet] = {}
+
+    def constraint_set(self, constraints: Sequence[Constraint]) -> ConstraintSet:
+        key = tuple(id(c) for c in constraints)
+        cs = self._sets.get(key)
+        if cs is None:
+            cs = self._sets[key] = ConstraintSet(self.kin, constraints, self.solver)
+        return cs
+
+    def leaf_key(self, state: State, q: np.ndarray) -> tuple:
+        cs = self.constraint_set(state.leaf_constraints)
+        if cs.dim == 0:
+            return ()
+        return tuple(round(float(v), LEAF_DIGITS) + 0.0 for r in cs.rhs_from(q) for v in r)
+
+    def max_motion(self, q0: np.ndarray, q1: np.ndarray) -> float:
+        return float(np.max(np.abs(pin.difference(self.model, q0, q1))))
+
+    def path(self, q0: np.ndarray, q1: np.ndarray, edge: Edge, rhs=None) -> tuple[np.ndarray, bool]:
+        """Configurations from q0 towards q1 on `edge` (rhs read at q0 unless given); stops before the first
+        invalid one. Returns (configurations (k, nq), whether q1 was reached)."""
+        cs = self.constraint_set(edge.path_constraints)
+        if rhs is None:
+            rhs = cs.rhs_from(q0)
+        steps = max(1, int(np.ceil(self.max_motion(q0, q1) / RESOLUTION)))
+        out = [q0]
+        for i in range(1, steps + 1):
+            q = q1 if i == steps else pin.interpolate(self.model, q0, q1, i / steps)
+            if i < steps and cs.dim:
+                q = cs.project(q, rhs)
+                if q is None:
+                    break
+            elif i == steps and not cs.satisfied(q, rhs):
+                break
+            if self.max_motion(out[-1], q) > CONTINUITY or not self.checker.free(q, edge.allowed_contacts):
+                break
+            out.append(q)
+        return np.array(out), len(out) == steps + 1

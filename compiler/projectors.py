@@ -1,0 +1,93 @@
+"""Generate the runtime's constraint objects (the projectors' equations), one instance per concept, shared."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from leafwise.runtime.constraints import LockedJoint, Placement, PlacementComplement, RelativePose
+from leafwise.runtime.graph import Grasp
+from leafwise.runtime.scene import Scene
+
+from .resolved import GraphSpec
+
+
+class ProjectorFactory:
+    """Builds each constraint once (cached by key) so states and edges share them and the planner's
+    constraint-set cache and leaf comparisons work by identity."""
+
+    def __init__(self, scene: Scene, spec: GraphSpec):
+        self.scene = scene
+        self.grippers = {g.name: g for g in spec.grippers}
+        self.handles = {h.name: h for h in spec.handles}
+        self.objects = {o.name: o for o in spec.objects}
+        self._cache: dict[tuple, object] = {}
+
+    def _once(self, key: tuple, make):
+        if key not in self._cache:
+            self._cache[key] = make()
+        return self._cache[key]
+
+    def _frames(self, g: str, h: str) -> tuple[int, int]:
+        return self.scene.frame_id(self.grippers[g].frame), self.scene.frame_id(self.handles[h].frame)
+
+    def _shift(self, h: str, distance: float) -> pin.SE3:
+        """The relative pose handle-in-gripper when the gripper stands `distance` before it along the approach."""
+        return pin.SE3(np.eye(3), distance * np.asarray(self.handles[h].approach))
+
+    # -- grasps --------------------------------------------------------------------------------------------
+    def grasp(self, g: str, h: str) -> RelativePose:
+        handle = self.handles[h]
+        return self._once(("grasp", g, h), lambda: RelativePose(
+            f"grasp {g}/{h}", *self._frames(g, h), self._shift(h, handle.offset), handle.mask))
+
+    def grasp_complement(self, g: str, h: str) -> RelativePose | None:
+        handle = self.handles[h]
+        if all(handle.mask):
+            return None
+        free = [not m for m in handle.mask]
+        return self._once(("grasp complement", g, h), lambda: RelativePose(
+            f"grasp complement {g}/{h}", *self._frames(g, h), self._shift(h, handle.offset), free, leaf=True))
+
+    def pregrasp(self, g: str, h: str) -> RelativePose:
+        handle = self.handles[h]
+        distance = handle.offset + handle.clearance + self.grippers[g].clearance
+        return self._once(("pregrasp", g, h), lambda: RelativePose(
+            f"pregrasp {g}/{h}", *self._frames(g, h), self._shift(h, distance), (True,) * 6))
+
+    def grasp_contacts(self, g: str, h: str) -> set[tuple[str, str]]:
+        gripper, obj = self.grippers[g], self.objects[self.handles[h].object]
+        return {(a, b) for a in gripper.contact_geometries for b in obj.geometries}
+
+    def grasp_record(self, g: str, h: str) -> Grasp:
+        gripper, handle = self.grippers[g], self.handles[h]
+        handle_pose = pin.XYZQUATToSE3(np.asarray(handle.pose)) * self._shift(h, handle.offset).inverse()
+        return Grasp(g, h, gripper.parent_frame, gripper.pose, handle.parent_frame,
+                     tuple(float(v) for v in pin.SE3ToXYZQUAT(handle_pose)), handle.mask, handle.object)
+
+    # -- placements ----------------------------------------------------------------------------------------
+    def _surface_frames(self, o: str) -> tuple[int, int]:
+        obj = self.objects[o]
+        return self.scene.frame_id(obj.contact.frame), self.scene.frame_id(obj.rests_on.frame)
+
+    def placement(self, o: str) -> Placement:
+        return self._once(("placement", o), lambda: Placement(f"placement {o}", *self._surface_frames(o), False))
+
+    def preplacement(self, o: str) -> Placement:
+        height = max((h.clearance for h in self.handles.values() if h.object == o), default=0.05)
+        return self._once(("preplacement", o), lambda: Placement(
+            f"preplacement {o}", *self._surface_frames(o), False, rhs=(height, 0.0, 0.0)))
+
+    def placement_complement(self, o: str) -> PlacementComplement:
+        return self._once(("placement complement", o), lambda: PlacementComplement(
+            f"placement complement {o}", *self._surface_frames(o)))
+
+    def rest_contacts(self, o: str) -> set[tuple[str, str]]:
+        obj = self.objects[o]
+        return {(a, b) for a in obj.geometries for b in obj.rests_on.geometries}
+
+    # -- articulated objects -------------------------------------------------------------------------------
+    def locked_joints(self, o: str) -> tuple[LockedJoint, ...]:
+        model = self.scene.model
+        return tuple(self._once(("locked", j), lambda j=j: LockedJoint(f"locked {j}", model, self.scene.joint_id(j)))
+                     for j in self.objects[o].joints)

@@ -1,0 +1,184 @@
+"""Load an affordance file: YAML with positions, validated, its URDF and SRDF found, its SRDF tags merged."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+from pydantic import ValidationError
+
+from .affordance_errors import ENTRIES, closest_span, readable_error
+from .affordances import AFFORDANCE_ADAPTER, Environment, Object, Robot
+from .errors import CompileError, Span, names_hint
+from .packages import UnresolvedPath, resolve_path
+from .srdf_tags import read_srdf_tags
+
+
+@dataclass(frozen=True)
+class LoadedAffordance:
+    """A validated affordance file; `spans` maps a key path like ("grippers", 0, "frame") to its value."""
+
+    affordance: Robot | Object | Environment
+    path: Path
+    urdf: Path  # absolute
+    srdf: Path | None  # absolute
+    spans: dict[tuple, Span] = field(default_factory=dict)
+    key_spans: dict[tuple, Span] = field(default_factory=dict)  # where the key itself is written
+
+    def span(self, *key) -> Span:
+        """The span of `key`, or of its closest written parent (the file's start if none)."""
+        return closest_span(self.spans, tuple(key), str(self.path))
+
+
+def load_affordance(path: Path, span: Span | None = None) -> LoadedAffordance:
+    """Load, validate and complete the affordance file `path`; `span` is the import that asked for it."""
+    path = Path(path)
+    text = _read(path, span)
+    data, spans, key_spans = _compose(text, str(path))
+    try:
+        affordance = AFFORDANCE_ADAPTER.validate_python(data)
+    except ValidationError as err:
+        raise readable_error(err.errors()[0], data, spans, key_spans, str(path)) from err
+    urdf = _resolve(affordance.urdf, path, spans, "urdf")
+    srdf = _resolve(affordance.srdf, path, spans, "srdf") if affordance.srdf is not None else None
+    if srdf is not None:
+        affordance = _merge_srdf(affordance, srdf, spans)
+    return LoadedAffordance(affordance, path.resolve(), urdf, srdf, spans, key_spans)
+
+
+def _read(path: Path, span: Span | None) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError as err:
+        folder = path.parent
+        if folder.is_dir():
+            names = sorted(p.name for p in folder.iterdir() if p.suffix in (".yaml", ".yml"))
+            hint = names_hint("affordance file", path.name, names) + f" (in {folder})"
+        else:
+            hint = f"folder {folder} does not exist"
+        raise CompileError(f"affordance file '{path}' not found", span, hint) from err
+    except (OSError, UnicodeDecodeError) as err:
+        raise CompileError(f"cannot read affordance file '{path}': {err}", span) from err
+
+
+# ---- YAML with positions -------------------------------------------------------------------------
+
+
+def _compose(text: str, path: str) -> tuple[object, dict[tuple, Span], dict[tuple, Span]]:
+    """The file's data and, for each key path, the span of its value and of its key."""
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.MarkedYAMLError as err:
+        problem = f"{err.problem} ({err.context})" if err.context else str(err.problem)
+        raise CompileError(f"invalid YAML: {problem}", _mark_span(err, text, path), source=text) from err
+    spans: dict[tuple, Span] = {}
+    key_spans: dict[tuple, Span] = {}
+    if node is None or not isinstance(node, yaml.MappingNode):
+        span = _span(node, path) if node is not None else Span(path, 1, 1)
+        raise CompileError(
+            "an affordance file is a mapping of keys (kind, name, urdf, ...)",
+            span,
+            source=text,
+            hint="start with `kind: robot`, `kind: object` or `kind: environment`",
+        )
+    _walk(node, (), path, spans, key_spans)
+    return data, spans, key_spans
+
+
+def _mark_span(err: yaml.MarkedYAMLError, text: str, path: str) -> Span:
+    """Where a YAML error is; one past the end of the last line when it is at the end of the file."""
+    mark = err.problem_mark or err.context_mark
+    if mark is None:
+        return Span(path, 1, 1)
+    lines = text.splitlines()
+    if lines and mark.line >= len(lines):
+        return Span(path, len(lines), len(lines[-1]) + 1)
+    return Span(path, mark.line + 1, mark.column + 1)
+
+
+def _walk(node: yaml.Node, key: tuple, path: str, spans: dict, key_spans: dict) -> None:
+    spans[key] = _span(node, path)
+    if isinstance(node, yaml.MappingNode):
+        for key_node, value_node in node.value:
+            child = key + (key_node.value,)
+            if child in key_spans:
+                raise CompileError(f"key '{key_node.value}' is written twice", _span(key_node, path))
+            key_spans[child] = _span(key_node, path)
+            _walk(value_node, child, path, spans, key_spans)
+    elif isinstance(node, yaml.SequenceNode):
+        for index, item in enumerate(node.value):
+            _walk(item, key + (index,), path, spans, key_spans)
+
+
+def _span(node: yaml.Node, path: str) -> Span:
+    start, end = node.start_mark, node.end_mark
+    return Span(path, start.line + 1, start.column + 1, end.line + 1, end.column + 1)
+
+
+# ---- URDF, SRDF ----------------------------------------------------------------------------------
+
+
+def _resolve(text: str, path: Path, spans: dict[tuple, Span], key: str) -> Path:
+    try:
+        return resolve_path(text, path.parent)
+    except UnresolvedPath as err:
+        raise CompileError(err.message, closest_span(spans, (key,), str(path)), err.hint) from err
+
+
+def _merge_srdf(affordance, srdf: Path, spans: dict[tuple, Span]):
+    """Add the SRDF's tags the YAML does not define (the YAML wins on a name clash); record their spans."""
+    tags = read_srdf_tags(srdf)
+    taken = {e.name for f in ENTRIES for e in getattr(affordance, f, ())}
+    update = {}
+    for list_field in ENTRIES:
+        if list_field not in type(affordance).model_fields:
+            continue
+        own = list(getattr(affordance, list_field))
+        for index, entry in enumerate(getattr(tags, list_field)):
+            if entry.name in taken:
+                continue
+            taken.add(entry.name)
+            for key, span in tags.spans.items():
+                if key[:2] == (list_field, index):
+                    spans[(list_field, len(own)) + key[2:]] = span
+            own.append(entry)
+        update[list_field] = tuple(own)
+    try:
+        return type(affordance).model_validate({**affordance.model_dump(), **update})
+    except ValidationError as err:  # e.g. an SRDF name the YAML uses for another kind of entry
+        raise CompileError(f"merging {srdf.name}: {err.errors()[0]['msg']}", spans.get(("srdf",))) from err
+
+
+# ---- names against the URDF ----------------------------------------------------------------------
+
+
+def check_names(loaded: LoadedAffordance, model, prefix: str = "") -> None:
+    """Raise a CompileError at the YAML if a frame or link `loaded` names is not in the pinocchio `model`."""
+    import pinocchio
+
+    frames = [f.name[len(prefix) :] for f in model.frames if f.name.startswith(prefix)]
+    links = [
+        f.name[len(prefix) :] for f in model.frames if f.name.startswith(prefix) and f.type == pinocchio.BODY
+    ]
+    affordance = loaded.affordance
+    for index, gripper in enumerate(getattr(affordance, "grippers", ())):
+        _check(
+            loaded, gripper.frame, frames, "frame", ("grippers", index, "frame"), f"gripper '{gripper.name}'"
+        )
+        for j, link in enumerate(gripper.contact_links):
+            key = ("grippers", index, "contact_links", j)
+            _check(loaded, link, links, "link", key, f"gripper '{gripper.name}'")
+    for index, handle in enumerate(getattr(affordance, "handles", ())):
+        _check(loaded, handle.frame, frames, "frame", ("handles", index, "frame"), f"handle '{handle.name}'")
+    for index, contact in enumerate(affordance.contacts):
+        _check(loaded, contact.link, links, "link", ("contacts", index, "link"), f"contact '{contact.name}'")
+
+
+def _check(
+    loaded: LoadedAffordance, name: str, existing: list[str], kind: str, key: tuple, owner: str
+) -> None:
+    if name not in existing:
+        message = f"unknown {kind} '{name}' in {owner}: {loaded.urdf.name} has no such {kind}"
+        raise CompileError(message, loaded.span(*key), names_hint(kind, name, existing))

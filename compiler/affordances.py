@@ -1,0 +1,236 @@
+"""Affordance file models: what a robot, object or environment offers: grippers, handles, surfaces."""
+
+from __future__ import annotations
+
+import json
+import math
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    TypeAdapter,
+    field_validator,
+    model_validator,
+)
+from pydantic_core import PydanticCustomError
+
+IDENTITY: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)  # [x, y, z, qx, qy, qz, qw]
+QUATERNION_TOLERANCE = 1e-3  # accepted |‖q‖ - 1| before normalising
+PLANARITY_TOLERANCE = 1e-6  # accepted distance to the polygon's plane, relative to the polygon's size
+
+
+def _normalised_pose(pose: tuple[float, ...]) -> tuple[float, ...]:
+    norm = math.sqrt(sum(c * c for c in pose[3:]))
+    if abs(norm - 1.0) > QUATERNION_TOLERANCE:
+        raise ValueError(f"quaternion is not normalised (norm {norm:.6g})")
+    return tuple(pose[:3]) + tuple(c / norm for c in pose[3:])
+
+
+def _unit_direction(vector: tuple[float, float, float]) -> tuple[float, float, float]:
+    norm = math.sqrt(sum(c * c for c in vector))
+    if norm < 1e-9:
+        raise ValueError("direction must not be zero")
+    return tuple(c / norm for c in vector)
+
+
+Pose = Annotated[
+    tuple[float, float, float, float, float, float, float],
+    AfterValidator(_normalised_pose),
+    Field(description="[x, y, z, qx, qy, qz, qw]: translation [m] then unit quaternion (pinocchio XYZQUAT)"),
+]
+Direction = Annotated[tuple[float, float, float], AfterValidator(_unit_direction)]
+Mask = tuple[bool, bool, bool, bool, bool, bool]  # constrained rows: translation x y z, rotation x y z
+Point = tuple[float, float, float]  # [m]
+Name = Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_\-]*$", description="an identifier")]
+Clearance = Annotated[float, Field(ge=0.0, description="[m] distance kept at pregrasp or preplace")]
+
+_FROZEN = ConfigDict(extra="forbid", frozen=True)
+
+
+class Gripper(BaseModel):
+    """A frame of a robot that can hold a handle: gripper frame == handle frame when grasped."""
+
+    model_config = _FROZEN
+
+    name: Name
+    frame: str = Field(description="link or frame of the robot's URDF the gripper is fixed to")
+    pose: Pose = Field(default=IDENTITY, description="gripper frame in `frame`")
+    clearance: Clearance = 0.0
+    contact_links: tuple[str, ...] = Field(default=(), description="links allowed to touch what is held")
+
+
+class Handle(BaseModel):
+    """A frame of an object a gripper can hold, with the direction the gripper comes from."""
+
+    model_config = _FROZEN
+
+    name: Name
+    frame: str = Field(description="link or frame of the object's URDF the handle is fixed to")
+    pose: Pose = Field(default=IDENTITY, description="handle frame in `frame`")
+    clearance: Clearance = 0.0
+    approach: Direction = Field(
+        description="unit direction, in the handle frame, the gripper moves along to grasp"
+    )
+    mask: Mask = Field(default=(True,) * 6, description="constrained rows: translation xyz, rotation xyz")
+    offset: float = Field(
+        default=0.0, description="[m] gripper held this far before the handle along approach"
+    )
+
+
+class ContactSurface(BaseModel):
+    """A planar convex polygon on a link; the vertex order gives its outward normal (right-hand rule)."""
+
+    model_config = _FROZEN
+
+    name: Name
+    link: str = Field(description="link of the URDF the polygon is expressed in")
+    polygon: tuple[Point, ...] = Field(
+        description="(n >= 3, 3) vertices [m], counter-clockwise seen from outside"
+    )
+
+    @field_validator("polygon")
+    @classmethod
+    def _check_polygon(cls, polygon: tuple[Point, ...]) -> tuple[Point, ...]:
+        _check_polygon(np.asarray(polygon, dtype=float).reshape(-1, 3))
+        return polygon
+
+    def centroid(self) -> np.ndarray:
+        """(3,) area centroid of the polygon in the link frame [m]."""
+        points = np.asarray(self.polygon, dtype=float)
+        origin = points[0]
+        weights, centres = [], []
+        for a, b in zip(points[1:-1], points[2:], strict=True):
+            weights.append(np.linalg.norm(np.cross(a - origin, b - origin)))
+            centres.append((origin + a + b) / 3.0)
+        return np.average(np.asarray(centres), axis=0, weights=np.asarray(weights))
+
+    def normal(self) -> np.ndarray:
+        """(3,) unit outward normal, by the right-hand rule of the vertex order."""
+        return _vector_area(np.asarray(self.polygon, dtype=float)) / (2.0 * self.area())
+
+    def area(self) -> float:
+        """Area of the polygon [m²]."""
+        return float(np.linalg.norm(_vector_area(np.asarray(self.polygon, dtype=float)))) / 2.0
+
+    def frame(self) -> tuple[float, ...]:
+        """Surface frame in the link frame (XYZQUAT): origin at the centroid, z outward, x along edge 0."""
+        z = self.normal()
+        edge = np.asarray(self.polygon[1], dtype=float) - np.asarray(self.polygon[0], dtype=float)
+        x = edge - edge.dot(z) * z
+        x /= np.linalg.norm(x)
+        rotation = np.column_stack([x, np.cross(z, x), z])  # (3, 3)
+        return tuple(float(c) for c in self.centroid()) + _quaternion_xyzw(rotation)
+
+
+def _vector_area(points: np.ndarray) -> np.ndarray:
+    """(3,) Newell's vector: twice the area times the unit normal of the polygon `points` (n, 3)."""
+    return np.cross(points, np.roll(points, -1, axis=0)).sum(axis=0)
+
+
+def _check_polygon(points: np.ndarray) -> None:
+    if len(points) < 3:
+        raise PydanticCustomError("polygon", "a polygon needs at least 3 points, got {n}", {"n": len(points)})
+    size = float(np.max(np.linalg.norm(points - points.mean(axis=0), axis=1))) * 2.0
+    twice_area = float(np.linalg.norm(_vector_area(points)))
+    if size == 0.0 or twice_area <= 1e-9 * size * size:
+        raise PydanticCustomError("polygon", "polygon is degenerate (its points are aligned or equal)")
+    normal = _vector_area(points) / twice_area
+    distance = float(np.max(np.abs((points - points.mean(axis=0)) @ normal)))
+    if distance > PLANARITY_TOLERANCE * size:
+        raise PydanticCustomError(
+            "polygon", "polygon is not planar (a point is {d} m off its plane)", {"d": f"{distance:.3g}"}
+        )
+    edges = np.roll(points, -1, axis=0) - points
+    turns = np.cross(edges, np.roll(edges, -1, axis=0)) @ normal
+    if np.any(np.linalg.norm(edges, axis=1) <= 1e-9 * size):
+        raise PydanticCustomError("polygon", "polygon has two equal consecutive points")
+    if np.any(turns < -1e-9 * size * size):
+        raise PydanticCustomError("polygon", "polygon is not convex (or its points are not in order)")
+
+
+def _quaternion_xyzw(rotation: np.ndarray) -> tuple[float, float, float, float]:
+    """Unit quaternion (qx, qy, qz, qw), qw >= 0, of a (3, 3) rotation matrix."""
+    m = rotation
+    w = math.sqrt(max(0.0, 1.0 + m[0, 0] + m[1, 1] + m[2, 2])) / 2.0
+    x = math.sqrt(max(0.0, 1.0 + m[0, 0] - m[1, 1] - m[2, 2])) / 2.0
+    y = math.sqrt(max(0.0, 1.0 - m[0, 0] + m[1, 1] - m[2, 2])) / 2.0
+    z = math.sqrt(max(0.0, 1.0 - m[0, 0] - m[1, 1] + m[2, 2])) / 2.0
+    x = math.copysign(x, m[2, 1] - m[1, 2])
+    y = math.copysign(y, m[0, 2] - m[2, 0])
+    z = math.copysign(z, m[1, 0] - m[0, 1])
+    norm = math.sqrt(w * w + x * x + y * y + z * z)
+    return (x / norm, y / norm, z / norm, w / norm)
+
+
+class _Model(BaseModel):
+    """What every affordance file has: a name, a URDF (and maybe an SRDF), contact surfaces."""
+
+    model_config = _FROZEN
+
+    name: Name
+    urdf: str = Field(description="path relative to this file, or package://<package>/<path>")
+    srdf: str | None = Field(default=None, description="its <gripper>, <handle>, <contact> tags are merged")
+    contacts: tuple[ContactSurface, ...] = ()
+
+    @model_validator(mode="after")
+    def _unique_names(self) -> _Model:
+        seen: dict[str, str] = {}
+        for field in ("grippers", "handles", "contacts"):
+            for index, entry in enumerate(getattr(self, field, ())):
+                if entry.name in seen:
+                    raise PydanticCustomError(
+                        "duplicate_name",
+                        "name '{name}' is already used by a {first}",
+                        {"name": entry.name, "first": seen[entry.name], "field": field, "index": index},
+                    )
+                seen[entry.name] = field[:-1]
+        return self
+
+
+class Robot(_Model):
+    """A robot: its grippers hold handles."""
+
+    kind: Literal["robot"]
+    root_joint: Literal["fixed", "freeflyer", "planar"] = "fixed"
+    grippers: tuple[Gripper, ...] = ()
+
+
+class Object(_Model):
+    """A movable object (`freeflyer`) or an articulated one bolted to the world (`fixed`, e.g. a door)."""
+
+    kind: Literal["object"]
+    root_joint: Literal["freeflyer", "fixed"] = "freeflyer"
+    handles: tuple[Handle, ...] = ()
+
+
+class Environment(_Model):
+    """A fixed environment: its contact surfaces support objects."""
+
+    kind: Literal["environment"]
+
+
+Affordance = Annotated[Robot | Object | Environment, Field(discriminator="kind")]
+AFFORDANCE_ADAPTER: TypeAdapter = TypeAdapter(Affordance)
+
+
+def affordance_schema() -> dict:
+    """The JSON schema of an affordance file (docs/affordance.schema.json)."""
+    schema = AFFORDANCE_ADAPTER.json_schema()
+    return {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "leafwise affordance",
+        **schema,
+    }
+
+
+def schema_text() -> str:
+    """The schema as written to docs/affordance.schema.json."""
+    return json.dumps(affordance_schema(), indent=2, sort_keys=True) + "\n"
+
+
+if __name__ == "__main__":
+    print(schema_text(), end="")

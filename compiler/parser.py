@@ -1,0 +1,415 @@
+"""Parse `.task` text into the frozen tree of `syntax.py`, turning every mistake into a `CompileError`."""
+
+from __future__ import annotations
+
+import functools
+import math
+import os
+import re
+from dataclasses import dataclass
+
+import lark
+from lark import Token, v_args
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
+
+from . import syntax as st
+from .errors import CompileError, Span, closest, names_hint
+
+LENGTH_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
+ANGLE_UNITS = {"rad": 1.0, "deg": math.pi / 180.0}
+TIME_UNITS = {"s": 1.0, "ms": 0.001, "min": 60.0}
+JOINT_UNITS = {**ANGLE_UNITS, **LENGTH_UNITS}  # revolute joints in rad, prismatic ones in m
+EDGE_KINDS = ("transit", "transfer", "grasp", "release")
+SETTINGS = {  # key: (units, whole number?, positive (not only >= 0)?, example)
+    "seed": (None, True, False, "seed 3"),
+    "time_limit": (TIME_UNITS, False, True, "time_limit 30 s"),
+    "iterations": (None, True, True, "iterations 5000"),
+    "step": (None, False, True, "step 0.3"),
+}
+SECTIONS = ("scene", "goal", "grasps", "probabilities", "planner")
+
+
+@functools.cache
+def task_parser() -> lark.Lark:
+    """The LALR parser for `.task` files, built once (strictness is checked by the test suite)."""
+    return lark.Lark.open_from_package(
+        "leafwise.grammar", "task.lark", parser="lalr", propagate_positions=True
+    )
+
+
+def parse_task(text: str, path: str) -> st.TaskFile:
+    """The syntax tree of `text`, read from `path` (used in spans only)."""
+    try:
+        tree = task_parser().parse(text)
+    except UnexpectedInput as err:
+        raise _syntax_error(err, text, path) from err
+    try:
+        return _ToSyntax(text, path).transform(tree)
+    except VisitError as err:
+        if isinstance(err.orig_exc, CompileError):
+            raise err.orig_exc from None
+        raise
+
+
+def parse_file(path: str | os.PathLike) -> st.TaskFile:
+    """The syntax tree of the `.task` file at `path`."""
+    try:
+        with open(path, encoding="utf-8", newline="") as file:
+            text = file.read()
+    except FileNotFoundError as err:
+        raise CompileError(
+            f"no such task file '{path}'", hint="check the path and the current directory"
+        ) from err
+    except IsADirectoryError as err:
+        raise CompileError(
+            f"'{path}' is a directory, not a task file", hint="give the path of a .task file"
+        ) from err
+    except UnicodeDecodeError as err:
+        raise CompileError(f"'{path}' is not UTF-8 text", hint="save the task file as UTF-8") from err
+    except OSError as err:
+        raise CompileError(
+            f"cannot read '{path}': {err.strerror}", hint="check the file's permissions"
+        ) from err
+    return parse_task(text, os.fspath(path))
+
+
+# ---- from the parse tree to the syntax tree -----------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Quantity:
+    """A number as written, its unit not applied yet."""
+
+    value: float
+    text: str
+    unit: Token | None
+    span: Span
+
+
+@dataclass(frozen=True)
+class _Tuple:
+    items: tuple[_Quantity, ...]
+    span: Span
+
+
+@dataclass(frozen=True)
+class _Block:
+    keyword: Token
+    items: tuple
+    span: Span
+
+
+@v_args(meta=True)
+class _ToSyntax(lark.Transformer):
+    """Builds `syntax` nodes bottom-up and checks what needs no other file (units, ranges, repeats)."""
+
+    def __init__(self, text: str, path: str):
+        super().__init__()
+        self.text = text
+        self.path = path
+
+    # -- helpers --
+
+    def _span(self, meta) -> Span:
+        return Span(self.path, meta.line, meta.column, meta.end_line, meta.end_column)
+
+    def _error(self, message: str, span: Span, hint: str | None = None) -> CompileError:
+        return CompileError(message, span, hint, source=self.text)
+
+    def _name(self, token: Token, wildcard: bool = False) -> st.Name:
+        span = self._span(token)
+        if "*" in token and not wildcard:
+            raise self._error("'*' patterns are only allowed in grasp rules", span, "write the full name")
+        return st.Name(tuple(token.split(".")), span)
+
+    def _number(self, q: _Quantity, units: dict[str, float] | None, what: str) -> st.Number:
+        """`q` in SI units; `units` maps the units allowed here to their scale (None: no unit allowed)."""
+        if q.unit is None:
+            return st.Number(q.value, q.span)
+        unit_span = self._span(q.unit)
+        if units is None:
+            raise self._error(f"{what} takes no unit", unit_span, f"write the bare number: {q.text}")
+        if str(q.unit) not in units:
+            hint = names_hint(f"{what} unit", str(q.unit), units)
+            raise self._error(f"unknown {what} unit '{q.unit}'", unit_span, hint)
+        return st.Number(q.value * units[str(q.unit)], q.span)
+
+    def _numbers(self, tup: _Tuple, units, what: str, labels: str) -> tuple[st.Number, ...]:
+        count = len(labels.split(","))
+        if len(tup.items) != count:
+            message = f"expected {count} numbers ({labels}), got {len(tup.items)}"
+            raise self._error(message, tup.span, f"write ({labels})")
+        return tuple(self._number(q, units, what) for q in tup.items)
+
+    # -- values --
+
+    def quantity(self, meta, children) -> _Quantity:
+        number, unit = children[0], (children[1] if len(children) > 1 else None)
+        value = float(number)
+        if not math.isfinite(value):
+            raise self._error(f"number {number} is too large", self._span(number))
+        return _Quantity(value, str(number), unit, self._span(meta))
+
+    def unit(self, meta, children) -> Token:
+        return children[0]
+
+    def tuple(self, meta, children) -> _Tuple:
+        return _Tuple(tuple(children), self._span(meta))
+
+    def rpy(self, meta, children):
+        return "rpy", self._numbers(children[0], ANGLE_UNITS, "angle", "roll, pitch, yaw")
+
+    def quat(self, meta, children):
+        quat = self._numbers(children[0], None, "a quaternion", "qx, qy, qz, qw")
+        if not any(q.value for q in quat):
+            raise self._error(
+                "a quaternion cannot be zero", children[0].span, "use quat (0, 0, 0, 1) for none"
+            )
+        return "quat", quat
+
+    def yaw(self, meta, children) -> st.Number:
+        return self._number(children[0], ANGLE_UNITS, "angle")
+
+    def pose(self, meta, children) -> st.Pose:
+        xyz = self._numbers(children[0], LENGTH_UNITS, "length", "x, y, z")
+        rotation = dict(children[1:])
+        return st.Pose(xyz, rotation.get("rpy"), rotation.get("quat"), self._span(meta))
+
+    # -- scene and goal --
+
+    def placed(self, meta, children) -> st.Placed:
+        return st.Placed(self._name(children[0]), children[1], self._span(meta))
+
+    def on_surface(self, meta, children) -> st.OnSurface:
+        obj, surface, where = children[:3]
+        x, y = self._numbers(where, LENGTH_UNITS, "length", "x, y")
+        yaw = children[3] if len(children) > 3 else None
+        return st.OnSurface(self._name(obj), self._name(surface), x, y, yaw, self._span(meta))
+
+    def joint_value(self, meta, children) -> st.JointValue:
+        value = self._number(children[1], JOINT_UNITS, "joint")
+        return st.JointValue(self._name(children[0]), value, self._span(meta))
+
+    def robot_free(self, meta, children) -> st.RobotConfig:
+        return st.RobotConfig(self._name(children[0]), None, self._span(meta))
+
+    def robot_config(self, meta, children) -> st.RobotConfig:
+        return st.RobotConfig(self._name(children[0]), self._name(children[1]), self._span(meta))
+
+    # -- grasps, probabilities, planner --
+
+    def allow(self, meta, children) -> st.GraspRule:
+        return self._rule(True, meta, children)
+
+    def forbid(self, meta, children) -> st.GraspRule:
+        return self._rule(False, meta, children)
+
+    def _rule(self, allow: bool, meta, children) -> st.GraspRule:
+        gripper, handle = (self._name(token, wildcard=True) for token in children)
+        return st.GraspRule(allow, gripper, handle, self._span(meta))
+
+    def kind_probability(self, meta, children) -> st.Probability:
+        kind, value = children
+        if kind not in EDGE_KINDS:
+            hint = names_hint("edge kind", kind, EDGE_KINDS) + '; or quote an edge\'s name: "<name>" 0.3'
+            raise self._error(f"unknown edge kind '{kind}'", self._span(kind), hint)
+        return st.Probability(str(kind), None, self._probability(value), self._span(meta))
+
+    def edge_probability(self, meta, children) -> st.Probability:
+        edge = _unquote(children[0])
+        if not edge.strip():
+            raise self._error(
+                "empty edge name", self._span(children[0]), 'quote an edge\'s name: "<name>" 0.3'
+            )
+        return st.Probability(None, edge, self._probability(children[1]), self._span(meta))
+
+    def _probability(self, q: _Quantity) -> st.Number:
+        number = self._number(q, None, "a probability")
+        if not 0.0 <= number.value <= 1.0:
+            raise self._error(
+                f"probability {q.text} is outside [0, 1]", q.span, "a probability is between 0 and 1"
+            )
+        return number
+
+    def setting(self, meta, children) -> st.Setting:
+        key, q = children
+        if key not in SETTINGS:
+            hint = names_hint("planner setting", key, SETTINGS)
+            raise self._error(f"unknown planner setting '{key}'", self._span(key), hint)
+        units, whole, positive, example = SETTINGS[key]
+        number = self._number(q, units, "time" if units else str(key))
+        if (whole and not number.value.is_integer()) or number.value < 0 or (positive and number.value == 0):
+            kind = f"a {'positive' if positive else 'non-negative'} {'whole ' if whole else ''}number"
+            raise self._error(f"{key} must be {kind}, got {q.text}", q.span, f"write e.g. {example}")
+        return st.Setting(self._name(key), number, self._span(meta))
+
+    # -- sections and the file --
+
+    def imports(self, meta, children) -> list[st.Import]:
+        for token in children:
+            if not _unquote(token).strip():
+                raise self._error(
+                    "empty import path", self._span(token), 'write e.g. import "affordances/ur5.yaml"'
+                )
+        return [st.Import(_unquote(token), self._span(token)) for token in children]
+
+    def _block(self, meta, children) -> _Block:
+        items = tuple(child for child in children if not isinstance(child, Token))
+        return _Block(children[0], items, self._span(meta))
+
+    scene = goal = grasps = probabilities = planner = _block
+
+    def start(self, meta, children) -> st.TaskFile:
+        imports = [item for child in children if isinstance(child, list) for item in child]
+        blocks: dict[str, _Block] = {}
+        for block in (child for child in children if isinstance(child, _Block)):
+            first = blocks.setdefault(str(block.keyword), block)
+            if first is not block:
+                hint = f"the first '{block.keyword}' block is at line {first.span.line}; merge the two"
+                raise self._error(f"'{block.keyword}' appears twice", self._span(block.keyword), hint)
+        self._check_repeats(blocks)
+        items = {keyword: block.items for keyword, block in blocks.items()}
+        sections = tuple(st.Section(str(b.keyword), b.span) for b in blocks.values())
+        return st.TaskFile(
+            self.path,
+            self.text,
+            tuple(imports),
+            items.get("scene", ()),
+            items.get("goal", ()),
+            items.get("grasps", ()),
+            items.get("probabilities", ()),
+            items.get("planner", ()),
+            sections,
+        )
+
+    def _check_repeats(self, blocks: dict[str, _Block]) -> None:
+        """A planner setting or a probability written twice is a mistake: which one would win?"""
+        keyed = [(f"'{s.key.text}'", s) for s in blocks["planner"].items] if "planner" in blocks else []
+        if "probabilities" in blocks:
+            keyed += [(f"'{p.kind}'" if p.kind else f'"{p.edge}"', p) for p in blocks["probabilities"].items]
+        seen: dict[str, Span] = {}
+        for key, item in keyed:
+            if key in seen:
+                hint = f"it is first set at line {seen[key].line}; keep one"
+                raise self._error(f"{key} is set twice", item.span, hint)
+            seen[key] = item.span
+
+
+def _unquote(token: Token) -> str:
+    return re.sub(r"\\(.)", r"\1", str(token)[1:-1])
+
+
+# ---- syntax errors in plain words -------------------------------------------------------------------
+
+_WORDS = {"NAME": "a name", "NUMBER": "a number", "STRING": "a quoted string", "_SEP": "a new line"}
+_WORDS_IN = {  # (block, terminal): a word that says what belongs there
+    ("probabilities", "NAME"): "an edge kind",
+    ("probabilities", "STRING"): "a quoted edge name",
+    ("planner", "NAME"): "a setting",
+}
+_HINTS = {
+    "NUMBER": "numbers look like 3, -0.25, 1e-3 or 90 deg",
+    "STRING": 'write it in double quotes, e.g. "affordances/ur5.yaml"',
+    "NAME": "names are letters, digits, '_' and '-', joined by '.', e.g. table.top",
+    "LPAR": "write the values in parentheses, e.g. (0.6, 0, 0.8)",
+    "GRASPS": "a rule reads: allow <gripper> grasps <handle>",
+    "_SEP": "write one statement per line, or separate them with ';'",
+}
+_LAST = {"a new line": 1, "the end of the file": 2}  # listed after the words that start something
+
+
+def _syntax_error(err: UnexpectedInput, text: str, path: str) -> CompileError:
+    """One `CompileError` for lark's error, located at the offending token, in human words."""
+    interactive = getattr(err, "interactive_parser", None)
+    stack = list(interactive.parser_state.value_stack) if interactive is not None else []
+    # exact, unlike the lookaheads LALR merges between states
+    accepts = set(interactive.accepts()) if interactive is not None else set()
+    block = _open_block(stack)
+    if isinstance(err, UnexpectedCharacters):
+        return _bad_character(err, text, path, _expected(accepts, stack, block, None))
+    token = err.token if isinstance(err, UnexpectedToken) else Token("$END", "")
+    expected = _expected(accepts, stack, block, str(token) if token.type == "NAME" else None)
+    if token.type == "$END" and block is not None:
+        message = f"the '{block[0]}' block is never closed"
+        return CompileError(message, _span(path, block[1]), "add '}' after its last statement", text)
+    if token.type == "LBRACE" and block is not None and str(stack[-1]) in SECTIONS:
+        hint = f"close the '{block[0]}' block (line {block[1].line}) with '}}' before '{stack[-1]}'"
+        return CompileError(f"'{stack[-1]}' starts inside another block", _span(path, stack[-1]), hint, text)
+    span = _end_span(text, path) if token.type == "$END" else _span(path, token)
+    if len(expected) == 1:
+        word, name = expected[0]
+        return CompileError(f"expected {word}, found {_found(token)}", span, _HINTS.get(name), text)
+    return CompileError(f"unexpected {_found(token)}", span, _hint(expected), text)
+
+
+def _bad_character(err: UnexpectedCharacters, text: str, path: str, expected) -> CompileError:
+    if err.char == '"':
+        end = len(text.splitlines()[err.line - 1]) + 1
+        span = Span(path, err.line, err.column, err.line, end)
+        return CompileError("unterminated string", span, "close the string with '\"' on the same line", text)
+    span = Span(path, err.line, err.column, err.line, err.column + 1)
+    return CompileError(f"unexpected {err.char!r}", span, _hint(expected), text)
+
+
+def _expected(names, stack: list, block, found: str | None) -> list[tuple[str, str]]:
+    """(human word, terminal) per expected terminal: keywords (closest to `found` first), then the rest."""
+    after_separator = not stack or _is_token(stack[-1], "_SEP")  # another new line would change nothing
+    words: dict[str, str] = {}
+    for name in sorted(set(names) - {"WHITESPACE", "COMMENT"}):
+        if not (name == "_SEP" and after_separator):
+            words.setdefault(_word(name, stack, block), name)
+    keywords = sorted(word for word in words if word[:1] == "'" and word[1:2].isalpha())
+    if found is not None and keywords:
+        keywords = closest(f"'{found}'", keywords, n=len(keywords))
+    symbols = sorted(word for word in words if word[:1] == "'" and word not in keywords)
+    rest = sorted((w for w in words if w[:1] != "'"), key=lambda w: (_LAST.get(w, 0), w))
+    return [(word, words[word]) for word in keywords + symbols + rest]
+
+
+def _word(name: str, stack: list, block) -> str:
+    if name == "NAME" and stack and _is_token(stack[-1], "NUMBER"):
+        return "a unit"
+    if block is not None and (block[0], name) in _WORDS_IN:
+        return _WORDS_IN[block[0], name]
+    if name == "$END":
+        return "the end of the file"
+    if name in _WORDS:
+        return _WORDS[name]
+    pattern = task_parser().get_terminal(name).pattern
+    return f"'{pattern.value}'" if pattern.type == "str" else name.lower()
+
+
+def _open_block(stack: list) -> tuple[str, Token] | None:
+    """The keyword and '{' of the block being parsed, if any (a closed block is reduced off the stack)."""
+    for index in range(len(stack) - 1, 0, -1):
+        if _is_token(stack[index], "LBRACE"):
+            return str(stack[index - 1]), stack[index]
+    return None
+
+
+def _is_token(value, kind: str) -> bool:
+    return isinstance(value, Token) and value.type == kind
+
+
+def _found(token: Token) -> str:
+    if token.type == "$END":
+        return "the end of the file"
+    if token.type == "_SEP":
+        return "';'" if token.startswith(";") else "the end of the line"
+    return str(token) if token.type == "STRING" else f"'{token}'"
+
+
+def _hint(expected: list[tuple[str, str]]) -> str | None:
+    words = [word for word, _ in expected]
+    if len(words) <= 1:
+        return f"expected {words[0]}" if words else None
+    return "expected " + ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def _span(path: str, token: Token) -> Span:
+    return Span(path, token.line, token.column, token.end_line, token.end_column)
+
+
+def _end_span(text: str, path: str) -> Span:
+    lines = text.rstrip().splitlines() or [""]
+    return Span(path, len(lines), len(lines[-1]) + 1, len(lines), len(lines[-1]) + 2)

@@ -1,0 +1,13 @@
+# A table whose 0.8 x 1.2 m top is at 0.75 m; origin on the floor under the top's centre.
+kind: environment
+name: table
+urdf: ../models/table.urdf
+contacts:
+  # the top face, 2 cm inside its edges; counter-clockwise seen from above: outward normal +z
+  - name: top
+    link: table
+    polygon:
+      - [-0.38, -0.58, 0.75]
+      - [0.38, -0.58, 0.75]
+      - [0.38, 0.58, 0.75]
+      - [-0.38, 0.58, 0.75]

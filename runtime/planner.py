@@ -13,7 +13,7 @@ from .graph import Transition
 from .observer import Observer
 from .problem import PlannerSettings, Problem
 from .roadmap import Node, Segment, Tree
-from .sampling import sample_configuration
+from .sampling import canonical, quaternion_slices, sample_configuration
 from .shortcut import shortcut
 from .statistics import exploration_stats
 from .steering import Steering
@@ -88,6 +88,7 @@ class Planner:
     # -- roots ---------------------------------------------------------------------------------------------
     def _add_root(self, tree_index: int, q: np.ndarray, state) -> int:
         tree = self.trees[tree_index]
+        q = canonical(q.copy(), quaternion_slices(self.model))
         node = Node(q, state, self.steer.leaf_key(state, q), None, ())
         idx = tree.add(node)
         self.observer.on_extend(0, tree, idx)

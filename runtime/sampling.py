@@ -8,7 +8,8 @@ import pinocchio as pin
 
 def _unit_quaternion(rng: np.random.Generator) -> np.ndarray:
     v = rng.normal(size=4)
-    return v / np.linalg.norm(v)
+    v /= np.linalg.norm(v)
+    return v if v[3] >= 0 else -v
 
 
 def sample_configuration(model: pin.Model, rng: np.random.Generator) -> np.ndarray:
@@ -31,4 +32,23 @@ def sample_configuration(model: pin.Model, rng: np.random.Generator) -> np.ndarr
             q[iq : iq + 2] = (np.cos(a), np.sin(a))
         else:
             q[iq : iq + nq] = rng.uniform(lo[iq : iq + nq], hi[iq : iq + nq])
+    return q
+
+
+def quaternion_slices(model: pin.Model) -> list[slice]:
+    """Where the unit quaternions of free-flyer (and spherical) joints sit in a configuration."""
+    out = []
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        if joint.shortname() in ("JointModelFreeFlyer", "JointModelSpherical"):
+            start = joint.idx_q + (3 if joint.shortname() == "JointModelFreeFlyer" else 0)
+            out.append(slice(start, start + 4))
+    return out
+
+
+def canonical(q: np.ndarray, slices: list[slice]) -> np.ndarray:
+    """q with every quaternion on the w >= 0 half (the same rotations; keeps coordinates comparable)."""
+    for s in slices:
+        if q[s.stop - 1] < 0:
+            q[s] = -q[s]
     return q

@@ -9,6 +9,7 @@ import numpy as np
 import pinocchio as pin
 
 from .constraints import Constraint, Kinematics
+from .sampling import canonical, quaternion_slices
 
 
 @dataclass(frozen=True)
@@ -30,6 +31,7 @@ class ConstraintSet:
         self.settings = settings or SolverSettings()
         self.lower = self.model.lowerPositionLimit.copy()
         self.upper = self.model.upperPositionLimit.copy()
+        self.quaternions = quaternion_slices(self.model)
 
     # -- right-hand sides --------------------------------------------------------------------------------
     def rhs_from(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -80,7 +82,8 @@ class ConstraintSet:
     def _line_search(self, q, dq, rhs, norm):
         alpha = 1.0
         for _ in range(4):
-            trial = np.clip(pin.integrate(self.model, q, alpha * dq), self.lower, self.upper)
+            trial = canonical(np.clip(pin.integrate(self.model, q, alpha * dq), self.lower, self.upper),
+                              self.quaternions)
             e, jac = self.error(trial, rhs, jacobians=True)
             trial_norm = float(e @ e)
             if trial_norm < norm:

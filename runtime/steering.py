@@ -9,6 +9,7 @@ import pinocchio as pin
 
 from .collision import CollisionChecker
 from .constraints import Constraint, Kinematics
+from .sampling import canonical, quaternion_slices
 from .graph import Edge, State
 from .solver import ConstraintSet, SolverSettings
 
@@ -26,6 +27,7 @@ class Steering:
         self.checker = checker
         self.solver = solver or SolverSettings()
         self._sets: dict[tuple[int, ...], ConstraintSet] = {}
+        self.quaternions = quaternion_slices(model)
 
     def constraint_set(self, constraints: Sequence[Constraint]) -> ConstraintSet:
         key = tuple(id(c) for c in constraints)
@@ -52,7 +54,7 @@ class Steering:
         steps = max(1, int(np.ceil(self.max_motion(q0, q1) / RESOLUTION)))
         out = [q0]
         for i in range(1, steps + 1):
-            q = q1 if i == steps else pin.interpolate(self.model, q0, q1, i / steps)
+            q = q1 if i == steps else canonical(pin.interpolate(self.model, q0, q1, i / steps), self.quaternions)
             if i < steps and cs.dim:
                 q = cs.project(q, rhs)
                 if q is None:

@@ -1,0 +1,98 @@
+"""The subcommands of `plan`: run (the default), check, graph, verify."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from leafwise.compiler.compile import compile_task
+from leafwise.compiler.errors import CompileError
+
+from .graph_view import render_dot, render_text
+from .main import EXIT_SOLVED, EXIT_UNSOLVED, EXIT_USAGE, _spec_path
+from .progress import Progress
+
+
+def _say(args, text: str) -> None:
+    if not getattr(args, "quiet", False):
+        print(text)
+
+
+def _default_out(spec: Path) -> Path:
+    return Path.cwd() / f"{spec.stem}.plan.json"
+
+
+def run(args) -> int:
+    from leafwise.runtime.observer import Observers
+    from leafwise.runtime.plan_file import plan_to_json, write_plan
+    from leafwise.runtime.planner import Planner
+
+    spec = _spec_path(args.spec)
+    if args.time_limit is not None and args.time_limit <= 0:
+        raise CompileError(f"--time-limit must be positive, not {args.time_limit:g}", None, "e.g. --time-limit 30")
+    compiled = compile_task(str(spec)).with_settings(seed=args.seed, time_limit=args.time_limit,
+                                                      max_iterations=args.iterations)
+    out = Path(args.out) if args.out else _default_out(spec)
+    rrd = None if args.no_rrd else (Path(args.rrd) if args.rrd else out.with_suffix("").with_suffix(".rrd"))
+    recorder = None
+    if rrd is not None:
+        from leafwise.runtime.recorder import RerunRecorder
+
+        recorder = RerunRecorder(str(rrd))
+    progress = Progress() if sys.stderr.isatty() and not args.quiet else None
+    settings = compiled.settings
+    result = Planner(compiled.problem, settings, Observers(recorder, progress)).solve()
+    data = plan_to_json(compiled.problem, result, args.spec, compiled.resolved.text, settings.seed)
+    write_plan(out, data)
+    _say(args, _report(result, out, rrd))
+    return EXIT_SOLVED if result.solved else EXIT_UNSOLVED
+
+
+def _report(result, out: Path, rrd: Path | None) -> str:
+    s = result.stats
+    head = (f"solved in {s['planning_time_s']:.2f} s" if result.solved
+            else f"no plan found within the budget ({s['planning_time_s']:.1f} s)")
+    lines = [f"{head}: {s['iterations']} iterations, {s['nodes']} nodes, {s['leaves']} leaves explored"]
+    lines += [f"  {n:6d} nodes in {state}" for state, n in s["nodes_per_state"].items()]
+    if result.solved:
+        lines.append(f"  {len(result.segments)} segments, "
+                     f"{sum(len(seg.configurations) for seg in result.segments)} configurations")
+    lines.append(f"plan: {out}")
+    if rrd is not None:
+        lines.append(f"recording: {rrd}")
+    return "\n".join(lines)
+
+
+def check(args) -> int:
+    compiled = compile_task(str(_spec_path(args.spec)))
+    g = compiled.graph
+    print(f"{args.spec}: ok: {len(g.main_states())} states ({len(g.states)} with waypoints), {len(g.edges)} edges, "
+          f"{compiled.problem.scene.model.nq} configuration variables")
+    return EXIT_SOLVED
+
+
+def graph(args) -> int:
+    compiled = compile_task(str(_spec_path(args.spec)))
+    print(render_text(compiled.graph), end="")
+    if args.dot:
+        from leafwise.runtime.atomic import write_text_atomic
+
+        write_text_atomic(Path(args.dot), render_dot(compiled.graph))
+    return EXIT_SOLVED
+
+
+def verify(args) -> int:
+    from leafwise.runtime.plan_file import read_plan
+    from leafwise.runtime.verify import verify_plan
+
+    path = Path(args.plan)
+    if not path.is_file():
+        raise CompileError(f"no such file: {args.plan}", None, "give a plan file written by `plan SPEC`")
+    report = verify_plan(read_plan(path))
+    if report.ok:
+        _say(args, f"{args.plan}: ok ({report.checked})")
+        return EXIT_SOLVED
+    print(f"{args.plan}: {len(report.problems)} problem(s):", file=sys.stderr)
+    for p in report.problems:
+        print(f"  {p}", file=sys.stderr)
+    return EXIT_UNSOLVED if report.problems else EXIT_USAGE

@@ -1,0 +1,96 @@
+"""The `plan` command: `plan spec.task` compiles, plans, writes the plan file and the recording."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from leafwise.compiler.errors import CompileError, LeafwiseError, names_hint
+
+SUBCOMMANDS = ("run", "check", "graph", "verify")
+EXIT_SOLVED, EXIT_UNSOLVED, EXIT_USAGE = 0, 1, 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse whose mistakes become one CompileError (exit 2, with a hint), not a usage dump."""
+
+    def error(self, message: str):
+        flags = _flags(self)
+        hint = "run `plan --help` for the usage"
+        if message.startswith("unrecognized arguments:"):
+            bad = message.split(":", 1)[1].split()[0]
+            if bad.startswith("-"):
+                hint = names_hint("flag", bad.split("=")[0], flags)
+                message = f"unknown flag {bad.split('=')[0]!r}"
+        raise CompileError(message, None, hint)
+
+
+def _flags(parser: argparse.ArgumentParser) -> list[str]:
+    """Every --flag of `parser` and of its subcommands."""
+    out = []
+    for action in parser._actions:
+        out += [s for s in action.option_strings if s.startswith("--")]
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                out += _flags(sub)
+    return list(dict.fromkeys(out))
+
+
+def _parser() -> _Parser:
+    p = _Parser(prog="plan", description="Compile a .task file, plan it, write the plan and a recording.")
+    sub = p.add_subparsers(dest="command", parser_class=_Parser)
+    run = sub.add_parser("run", help="compile and plan (also: plan SPEC)")
+    run.add_argument("spec", help="the .task file")
+    run.add_argument("--seed", type=int, help="random seed (default: the spec's, else 0)")
+    run.add_argument("--out", help="the plan file (default: ./<spec>.plan.json)")
+    run.add_argument("--rrd", help="the Rerun recording (default: next to the plan, .rrd)")
+    run.add_argument("--no-rrd", action="store_true", help="do not write a recording")
+    run.add_argument("--time-limit", type=float, metavar="SECONDS", help="planning time limit")
+    run.add_argument("--iterations", type=int, help="iteration limit")
+    run.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    check = sub.add_parser("check", help="compile only: report the graph's size")
+    check.add_argument("spec")
+    graph = sub.add_parser("graph", help="print the constraint graph's states and edges")
+    graph.add_argument("spec")
+    graph.add_argument("--dot", help="also write the graph in Graphviz DOT to this file")
+    verify = sub.add_parser("verify", help="re-check a plan file from the file alone")
+    verify.add_argument("plan")
+    verify.add_argument("--quiet", action="store_true")
+    return p
+
+
+def _args(argv: list[str]) -> argparse.Namespace:
+    if argv and argv[0] not in SUBCOMMANDS and argv[0] not in ("-h", "--help"):
+        argv = ["run", *argv]
+    args = _parser().parse_args(argv)
+    if args.command is None:
+        raise CompileError("nothing to do", None, "usage: plan SPEC.task [--seed N] [--out PLAN] "
+                           "[--rrd REC] [--time-limit S] [--quiet]; or plan check|graph|verify ...")
+    return args
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    try:
+        args = _args(argv)
+        from . import commands
+
+        return getattr(commands, args.command)(args)
+    except CompileError as err:
+        print(err.format(), file=sys.stderr)
+        return EXIT_USAGE
+    except LeafwiseError as err:
+        print(f"plan: error: {err}", file=sys.stderr)
+        return EXIT_USAGE
+
+
+def _spec_path(text: str) -> Path:
+    path = Path(text)
+    if not path.is_file():
+        raise CompileError(f"no such file: {text}", None, "give the path of a .task file, e.g. specs/door.task")
+    return path
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -18,7 +18,6 @@ class PlannerSettings:
     step: float = 1.0  # [rad or m] longest extension inside a leaf
     goal_samples: int = 4  # goal configurations drawn when the robot is left free at the goal
     shortcut_iterations: int = 60
-    leaf_penalty: float = 10.0  # §6.3: added to the distance between nodes of different leaves
 
 
 @dataclass(frozen=True)

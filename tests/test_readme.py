@@ -1,0 +1,42 @@
+"""README's snippets run: the set-up commands are CI's, the task example is a spec, the error is real."""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+
+from leafwise.compiler.compile import compile_task
+from leafwise.compiler.errors import CompileError
+
+ROOT = Path(__file__).parent.parent
+README = (ROOT / "README.md").read_text()
+BLOCKS = re.findall(r"```(\w*)\n(.*?)```", README, flags=re.S)
+
+
+def test_readme_starts_with_the_two_setup_commands_ci_runs():
+    lang, first = BLOCKS[0]
+    install, test = first.strip().splitlines()
+    assert "pip install -e '.[dev]'" in install
+    assert test.strip() == "python -m pytest -q"
+    ci = (ROOT / ".ci" / "run").read_text()
+    assert "pip install --quiet -e '.[dev]'" in ci and "python -m pytest -q" in ci
+
+
+def test_readme_task_example_is_the_pick_and_place_spec():
+    task = next(body for _, body in BLOCKS if body.startswith("# A UR5 moves a box"))
+    assert task == (ROOT / "specs" / "ur5_pick_place.task").read_text()
+
+
+def test_readme_error_example_is_what_the_compiler_prints(tmp_path: Path):
+    shown = next(body for _, body in BLOCKS if body.startswith("box.task:"))
+    shutil.copytree(ROOT / "specs" / "affordances", tmp_path / "affordances")
+    shutil.copytree(ROOT / "specs" / "models", tmp_path / "models")
+    text = (ROOT / "specs" / "ur5_pick_place.task").read_text().replace("on table.top at (-0.1, -0.25)",
+                                                                         "on table.topp at (-0.1, -0.25)")
+    (tmp_path / "box.task").write_text(text)
+    with pytest.raises(CompileError) as err:
+        compile_task(str(tmp_path / "box.task"))
+    assert err.value.format().replace(str(tmp_path) + "/", "") + "\n" == shown

@@ -1,0 +1,38 @@
+"""Every spec in specs/ is compiled, planned with a small budget, written, read back and verified."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from leafwise.compiler.compile import compile_task
+from leafwise.runtime.plan_file import plan_to_json, read_plan, write_plan
+from leafwise.runtime.planner import Planner
+from leafwise.runtime.verify import verify_plan
+
+SPECS = sorted((Path(__file__).parent.parent / "specs").glob("*.task"))
+
+
+def test_there_are_specs_to_check():
+    assert len(SPECS) >= 2
+
+
+@pytest.mark.parametrize("spec", SPECS, ids=lambda p: p.stem)
+def test_spec_plans_and_verifies(spec: Path, tmp_path: Path):
+    compiled = compile_task(str(spec)).with_settings(time_limit=30.0, seed=1)
+    result = Planner(compiled.problem, compiled.settings).solve()
+    assert result.solved, result.stats
+    out = tmp_path / "plan.json"
+    write_plan(out, plan_to_json(compiled.problem, result, str(spec), compiled.resolved.text, 1))
+    report = verify_plan(read_plan(out))
+    assert report.ok, report.problems
+
+
+@pytest.mark.parametrize("spec", SPECS, ids=lambda p: p.stem)
+def test_same_seed_gives_the_same_plan(spec: Path):
+    compiled = compile_task(str(spec)).with_settings(time_limit=30.0, seed=2)
+    runs = [Planner(compiled.problem, compiled.settings).solve() for _ in range(2)]
+    configs = [[seg.configurations.tolist() for seg in r.segments] for r in runs]
+    assert configs[0] == configs[1]
+    assert [s.edge.name for s in runs[0].segments] == [s.edge.name for s in runs[1].segments]

@@ -57,6 +57,10 @@ class Constraint(ABC):
     def jacobian(self, kin: Kinematics) -> np.ndarray:
         """df/dq on the tangent space, shape (dim, nv)."""
 
+    def value_and_jacobian(self, kin: Kinematics) -> tuple[np.ndarray, np.ndarray]:
+        """Both at once; subclasses share the work between them."""
+        return self.value(kin), self.jacobian(kin)
+
     def error(self, value: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         e = value - rhs
         for r in self.angular_rows:
@@ -84,11 +88,15 @@ class RelativePose(Constraint):
         return pin.log6(self.target_inv * self._relative(kin)).vector[self.rows]
 
     def jacobian(self, kin: Kinematics) -> np.ndarray:
+        return self.value_and_jacobian(kin)[1]
+
+    def value_and_jacobian(self, kin: Kinematics) -> tuple[np.ndarray, np.ndarray]:
         m = self._relative(kin)
+        err = self.target_inv * m
         jb = kin.local_jacobian(self.frame_b)
         ja = kin.local_jacobian(self.frame_a)
         body = jb - m.inverse().action @ ja  # (6, nv) body velocity of a⁻¹·b
-        return (pin.Jlog6(self.target_inv * m) @ body)[self.rows]
+        return pin.log6(err).vector[self.rows], (pin.Jlog6(err) @ body)[self.rows]
 
 
 def _rotation_derivatives(r: np.ndarray, jac: np.ndarray):

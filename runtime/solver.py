@@ -45,12 +45,12 @@ class ConstraintSet:
     def error(self, q: np.ndarray, rhs: Sequence[np.ndarray], jacobians: bool = False):
         """Error (dim,) at q and, when asked, the Jacobian (dim, nv)."""
         self.kin.update(q, jacobians)
-        errs = [c.error(c.value(self.kin), r) for c, r in zip(self.constraints, rhs, strict=True)]
-        e = np.concatenate(errs) if errs else np.zeros(0)
         if not jacobians:
-            return e, None
-        jac = np.vstack([c.jacobian(self.kin) for c in self.constraints]) if errs else np.zeros((0, self.model.nv))
-        return e, jac
+            errs = [c.error(c.value(self.kin), r) for c, r in zip(self.constraints, rhs, strict=True)]
+            return (np.concatenate(errs) if errs else np.zeros(0)), None
+        pairs = [c.value_and_jacobian(self.kin) for c in self.constraints]
+        e = np.concatenate([c.error(v, r) for c, (v, _), r in zip(self.constraints, pairs, rhs, strict=True)])
+        return e, np.vstack([j for _, j in pairs])
 
     def satisfied(self, q: np.ndarray, rhs: Sequence[np.ndarray], tolerance: float | None = None) -> bool:
         e, _ = self.error(q, rhs)
@@ -63,13 +63,16 @@ class ConstraintSet:
         q = q0.copy()
         if self.dim == 0:
             return q
+        e, _ = self.error(q, rhs)
+        if float(np.max(np.abs(e))) <= s.tolerance:
+            return q  # often so along a path that keeps an object still: no Jacobian needed
         e, jac = self.error(q, rhs, jacobians=True)
         norm = float(e @ e)
         for _ in range(s.max_iterations):
             if float(np.max(np.abs(e))) <= s.tolerance:
                 return q
             jjt = jac @ jac.T
-            jjt[np.diag_indices_from(jjt)] += s.damping
+            jjt.flat[:: jjt.shape[0] + 1] += s.damping
             dq = -jac.T @ np.linalg.solve(jjt, e)
             big = float(np.max(np.abs(dq)))
             if big > s.max_step:

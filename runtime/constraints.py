@@ -129,17 +129,39 @@ class _SurfaceRelative(Constraint):
 
 
 class Placement(_SurfaceRelative):
-    """Contact frame on the surface plane, normals opposed: [height, zx, zy] = rhs (3 fixed rows)."""
+    """Contact frame on the surface plane, normals opposed: [height, swing_x, swing_y] = rhs (3 fixed rows).
+
+    The swing is the rotation vector θ·(e_z × z)/|e_z × z| that tilts the surface normal e_z onto the object's
+    inward normal z; it vanishes only when they are aligned, never for an object lying upside down."""
 
     dim = 3
 
+    @staticmethod
+    def _swing(z: np.ndarray):
+        """(g, dg/ds, dg/dz_z, s) with the swing = g·(-z_y, z_x), g = θ/s, θ = atan2(s, z_z), s = |(z_x, z_y)|."""
+        s = float(np.hypot(z[0], z[1]))
+        theta = float(np.arctan2(s, z[2]))
+        if s < 1e-8:  # g = θ/s → 1/z_z when z_z > 0 (value() handles z_z < 0)
+            return 1.0 / max(z[2], 1e-8), 0.0, 0.0, s
+        g = theta / s
+        # dθ = z_z ds − s dz_z (|z| = 1); dg = (s dθ − θ ds)/s²
+        return g, (z[2] * s - theta) / (s * s), -1.0, s
+
     def value(self, kin: Kinematics) -> np.ndarray:
         m = self._relative(kin)
-        return np.array([m.translation[2], m.rotation[0, 2], m.rotation[1, 2]])
+        z = m.rotation[:, 2]
+        if z[2] < 0 and np.hypot(z[0], z[1]) < 1e-8:  # exactly upside down: any tilt axis, angle π
+            return np.array([m.translation[2], np.pi, 0.0])
+        g = self._swing(z)[0]
+        return np.array([m.translation[2], -g * z[1], g * z[0]])
 
     def jacobian(self, kin: Kinematics) -> np.ndarray:
-        _, (dp, _, dz) = self._derivatives(kin)
-        return np.vstack([dp[2], dz[0], dz[1]])
+        m, (dp, _, dz) = self._derivatives(kin)
+        z = m.rotation[:, 2]
+        g, dg_ds, dg_dzz, s = self._swing(z)
+        ds = (z[0] * dz[0] + z[1] * dz[1]) / s if s >= 1e-8 else np.zeros_like(dz[0])
+        dg = dg_ds * ds + dg_dzz * dz[2]
+        return np.vstack([dp[2], -(dg * z[1] + g * dz[1]), dg * z[0] + g * dz[0]])
 
 
 class PlacementComplement(_SurfaceRelative):

@@ -41,6 +41,11 @@ class Planner:
         self.checker = CollisionChecker(problem.scene)
         self.steer = Steering(self.model, self.checker)
         self.trees = (Tree(START, problem.weights), Tree(GOAL, problem.weights))
+        # objects move only when held: projections start from q_near's object coordinates
+        self.object_mask = np.zeros(self.model.nq, dtype=bool)
+        for name, iq, nq, _ in problem.scene.joints():
+            if problem.scene.owner_kind(name) == "object":
+                self.object_mask[iq : iq + nq] = True
         self.counters = {"extensions": 0, "extension_failures": 0, "projection_failures": 0, "connections": 0}
 
     # -- the loop ----------------------------------------------------------------------------------------
@@ -123,9 +128,10 @@ class Planner:
         self.counters["extensions"] += 1
         node = tree.nodes[near]
         q_prev, segments = node.q, []
+        start = np.where(self.object_mask, node.q, q_rand)
         for k, edge in enumerate(transition.edges):
             cs = self.steer.constraint_set(edge.target_constraints)
-            q_target = cs.project(q_rand if k == 0 else q_prev, cs.rhs_from(q_prev))
+            q_target = cs.project(start if k == 0 else q_prev, cs.rhs_from(q_prev))
             if q_target is None:
                 self.counters["projection_failures"] += 1
                 return None

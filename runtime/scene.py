@@ -151,5 +151,9 @@ class Scene:
         m = self.model
         return [(m.names[j], m.joints[j].idx_q, m.joints[j].nq, m.joints[j].idx_v) for j in range(1, m.njoints)]
 
+    def owner_kind(self, joint_name: str) -> str | None:
+        """robot | object | environment: the kind of the model a (prefixed) joint belongs to."""
+        return next((s.kind for s in self.specs if s.prefix and joint_name.startswith(s.prefix)), None)
+
     def neutral(self) -> np.ndarray:
         return pin.neutral(self.model)

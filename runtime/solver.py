@@ -32,6 +32,10 @@ class ConstraintSet:
         self.lower = self.model.lowerPositionLimit.copy()
         self.upper = self.model.upperPositionLimit.copy()
         self.quaternions = quaternion_slices(self.model)
+        bounded = [j for j in self.model.joints[1:] if j.nq == 1 and j.nv == 1
+                   and np.isfinite(self.lower[j.idx_q]) and np.isfinite(self.upper[j.idx_q])]
+        self._iq = np.array([j.idx_q for j in bounded], dtype=int)  # 1-dof joints with limits
+        self._iv = np.array([j.idx_v for j in bounded], dtype=int)
 
     # -- right-hand sides --------------------------------------------------------------------------------
     def rhs_from(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -54,7 +58,8 @@ class ConstraintSet:
 
     def satisfied(self, q: np.ndarray, rhs: Sequence[np.ndarray], tolerance: float | None = None) -> bool:
         e, _ = self.error(q, rhs)
-        return e.size == 0 or float(np.max(np.abs(e))) <= (tolerance or 10 * self.settings.tolerance)
+        tol = 10 * self.settings.tolerance if tolerance is None else tolerance
+        return e.size == 0 or float(np.max(np.abs(e))) <= tol
 
     # -- projection --------------------------------------------------------------------------------------
     def project(self, q0: np.ndarray, rhs: Sequence[np.ndarray]) -> np.ndarray | None:
@@ -71,16 +76,32 @@ class ConstraintSet:
         for _ in range(s.max_iterations):
             if float(np.max(np.abs(e))) <= s.tolerance:
                 return q
-            jjt = jac @ jac.T
-            jjt.flat[:: jjt.shape[0] + 1] += s.damping
-            dq = -jac.T @ np.linalg.solve(jjt, e)
-            big = float(np.max(np.abs(dq)))
-            if big > s.max_step:
-                dq *= s.max_step / big
+            dq = self._step(jac, e)
+            blocked = self._blocked(q, dq)
+            if blocked.size:  # active set: joints at a limit pushing outwards leave the Newton system
+                free = jac.copy()
+                free[:, blocked] = 0.0
+                dq = self._step(free, e)
             q, e, jac, norm = self._line_search(q, dq, rhs, norm)
             if q is None:
                 return None
         return q if float(np.max(np.abs(e))) <= s.tolerance else None
+
+    def _step(self, jac: np.ndarray, e: np.ndarray) -> np.ndarray:
+        """Damped Gauss-Newton step (nv,), scaled down to at most `max_step` on every coordinate."""
+        jjt = jac @ jac.T
+        jjt.flat[:: jjt.shape[0] + 1] += self.settings.damping
+        dq = -jac.T @ np.linalg.solve(jjt, e)
+        big = float(np.max(np.abs(dq)))
+        return dq * (self.settings.max_step / big) if big > self.settings.max_step else dq
+
+    def _blocked(self, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
+        """Tangent indices of 1-dof joints sitting on a limit that the step would push beyond it."""
+        if not self._iq.size:
+            return self._iv
+        qj, dj = q[self._iq], dq[self._iv]
+        out = ((qj <= self.lower[self._iq] + 1e-9) & (dj < 0)) | ((qj >= self.upper[self._iq] - 1e-9) & (dj > 0))
+        return self._iv[out]
 
     def _line_search(self, q, dq, rhs, norm):
         alpha = 1.0

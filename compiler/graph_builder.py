@@ -120,8 +120,9 @@ class GraphBuilder:
                           self.leaf(a), sa.grasps, -1, True, both)
             lifted = State(f"{g} lifts {h} | {sa.name}", self.fixed(b) + (self.factory.preplacement(obj),),
                            self.leaf(b), sb.grasps, -1, True, both)
+            vertical = pb + (self.factory.placement_complement(obj),)  # the lift keeps x, y, yaw
             steps = [(pre, pa, ca, sa.grasps, "", "retreat"), (inter, pa, both, sa.grasps, "grasp", "open"),
-                     (lifted, pb, both, sb.grasps, "lift", "place"), (sb, pb, cb, sb.grasps, "hold", "")]
+                     (lifted, vertical, both, sb.grasps, "lift", "place"), (sb, pb, cb, sb.grasps, "hold", "")]
         else:
             steps = [(pre, pa, ca, sa.grasps, "", "retreat"), (sb, pa, both, sa.grasps, "grasp", "")]
         self.waypoints += [st for st, *_ in steps[:-1]]

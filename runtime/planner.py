@@ -203,35 +203,52 @@ class Planner:
         self.counters["connections"] += 1
         qa, qb = self.trees[START].nodes[a].q, self.trees[GOAL].nodes[b].q
         edges = transition.edges
-        last_path = {id(c) for c in edges[-1].path_constraints}
-        q_prev, segments = qa, []
+        points = [qa]
+        for k in range(len(edges) - 1):
+            q = self._join_waypoint(edges, k, points, qb)
+            if q is None:
+                return None
+            points.append(q)
+        points.append(qb)
+        segments = []
         for k, edge in enumerate(edges):
-            if k == len(edges) - 1:
-                q_next = qb
-            else:
-                q_next = self._waypoint(edge, edges[k + 1], q_prev, qb, last_path)
-                if q_next is None:
-                    return None
-            configs, complete = self.steer.path(q_prev, q_next, edge)
+            configs, complete = self.steer.path(points[k], points[k + 1], edge)
             if not complete:
                 return None
             segments.append(Segment(edge, configs))
-            q_prev = q_next
         return a, b, segments
 
-    def _waypoint(self, edge, next_edge, q_prev, qb, last_path):
-        """Waypoint after `edge`: its target constraints from q_prev and, when the next edge keeps the same
-        leaf as the final one, that leaf read at qb."""
-        cs = self.steer.constraint_set(edge.target_constraints)
-        q = cs.project(q_prev, cs.rhs_from(q_prev))
-        if q is None:
-            return None
-        if {id(c) for c in next_edge.path_constraints} == last_path:
-            both = self.steer.constraint_set(edge.target_constraints + next_edge.path_constraints)
-            rhs = both.rhs_from(q_prev)[: len(edge.target_constraints)] + self.steer.constraint_set(
-                next_edge.path_constraints).rhs_from(qb)
-            q = both.project(q, rhs)
-        return q
+    def _join_waypoint(self, edges, k: int, points: list, qb: np.ndarray):
+        """The waypoint between edges k and k+1. A leaf constraint keeps one value along the consecutive edges
+        whose paths hold it: read at qb when that run reaches the last edge, else where the run starts; a run
+        that starts at this waypoint is left free (this waypoint sets it)."""
+        constraints, seen = [], set()
+        for c in edges[k].target_constraints + edges[k + 1].path_constraints:
+            if id(c) not in seen:
+                seen.add(id(c))
+                constraints.append(c)
+        holds = [{id(c) for c in e.path_constraints} for e in edges]
+        kept, sources = [], []
+        for c in constraints:
+            if not c.leaf:
+                kept.append(c)
+                sources.append(None)
+                continue
+            at = k if id(c) in holds[k] else k + 1
+            lo, hi = at, at
+            while lo > 0 and id(c) in holds[lo - 1]:
+                lo -= 1
+            while hi < len(edges) - 1 and id(c) in holds[hi + 1]:
+                hi += 1
+            if hi == len(edges) - 1:
+                kept.append(c)
+                sources.append(qb)
+            elif lo <= k:
+                kept.append(c)
+                sources.append(points[lo])
+        rhs = tuple(c.rhs if src is None else self.steer.constraint_set((c,)).rhs_from(src)[0]
+                    for c, src in zip(kept, sources, strict=True))
+        return self.steer.constraint_set(kept).project(points[-1], rhs)
 
     # -- solution -----------------------------------------------------------------------------------------
     def _solution(self, a: int, b: int, joining: list[Segment]) -> list[Segment]:

@@ -25,6 +25,7 @@ SETTINGS = {  # key: (units, whole number?, positive (not only >= 0)?, example)
     "time_limit": (TIME_UNITS, False, True, "time_limit 30 s"),
     "iterations": (None, True, True, "iterations 5000"),
     "step": (None, False, True, "step 0.3"),
+    "adaptive": (None, True, False, "adaptive 1"),  # 1: learn transition probabilities while searching
 }
 SECTIONS = ("scene", "goal", "grasps", "probabilities", "planner")
 
@@ -241,6 +242,8 @@ class _ToSyntax(lark.Transformer):
         if (whole and not number.value.is_integer()) or number.value < 0 or (positive and number.value == 0):
             kind = f"a {'positive' if positive else 'non-negative'} {'whole ' if whole else ''}number"
             raise self._error(f"{key} must be {kind}, got {q.text}", q.span, f"write e.g. {example}")
+        if key == "adaptive" and number.value not in (0.0, 1.0):
+            raise self._error(f"adaptive is 0 or 1, got {q.text}", q.span, "adaptive 1 learns the probabilities")
         return st.Setting(self._name(key), number, self._span(meta))
 
     # -- sections and the file --

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
+from .adaptive import AdaptiveProbabilities
 from .collision import CollisionChecker
 from .graph import Transition
 from .observer import Observer
@@ -46,6 +47,8 @@ class Planner:
         for name, iq, nq, _ in problem.scene.joints():
             if problem.scene.owner_kind(name) == "object":
                 self.object_mask[iq : iq + nq] = True
+        self.adaptive = AdaptiveProbabilities(problem.graph) if settings.adaptive else None
+        self.seen_leaves: set[tuple] = set()
         self.counters = {"extensions": 0, "extension_failures": 0, "projection_failures": 0, "connections": 0}
 
     # -- the loop ----------------------------------------------------------------------------------------
@@ -68,6 +71,8 @@ class Planner:
             segments = shortcut(self.steer, self.problem.graph, segments, self.rng,
                                 self.settings.shortcut_iterations)
         stats = exploration_stats(self.trees)
+        if self.adaptive:
+            stats["adaptive_probabilities"] = self.adaptive.snapshot()
         stats.update(self.counters, planning_time_s=planning_time, iterations=iteration,
                      total_time_s=time.perf_counter() - t0, collision_checks=self.checker.checks)
         result = PlanResult(found is not None, segments, stats, self.trees)
@@ -81,8 +86,13 @@ class Planner:
                 state = self.problem.graph.by_name[state_name]
                 near = tree.nearest(state_name, q_rand)
                 transitions = self.problem.graph.transitions[state_name]
-                t = transitions[self.rng.choice(len(transitions), p=self.problem.graph.probabilities(state))]
-                new = self._extend(tree, near, t, q_rand)
+                p = self.adaptive.probabilities(state_name) if self.adaptive else self.problem.graph.probabilities(state)
+                k = self.rng.choice(len(transitions), p=p)
+                new = self._extend(tree, near, transitions[k], q_rand)
+                if self.adaptive:
+                    node = tree.nodes[new] if new is not None else None
+                    reached = node is not None and node.state is transitions[k].target
+                    self.adaptive.record(state_name, k, reached, reached and self.last_leaf_new)
                 if new is not None:
                     self.observer.on_extend(iteration, tree, new)
                     found = self._connect(tree, new)
@@ -96,6 +106,7 @@ class Planner:
         q = canonical(q.copy(), quaternion_slices(self.model))
         node = Node(q, state, self.steer.leaf_key(state, q), None, ())
         idx = tree.add(node)
+        self.seen_leaves.add(node.leaf_id)
         self.observer.on_extend(0, tree, idx)
         return idx
 
@@ -166,7 +177,10 @@ class Planner:
 
     def _add(self, tree: Tree, parent: int, q: np.ndarray, state, segments) -> int:
         node = Node(q, state, self.steer.leaf_key(state, q), parent, tuple(segments))
-        return tree.add(node)
+        idx = tree.add(node)
+        self.last_leaf_new = node.leaf_id not in self.seen_leaves
+        self.seen_leaves.add(node.leaf_id)
+        return idx
 
     # -- connection ---------------------------------------------------------------------------------------
     def _connect(self, tree: Tree, new: int):

@@ -18,6 +18,7 @@ class PlannerSettings:
     step: float = 1.0  # [rad or m] longest extension inside a leaf
     goal_samples: int = 4  # goal configurations drawn when the robot is left free at the goal
     shortcut_iterations: int = 60
+    adaptive: bool = False  # learn transition probabilities from what extensions achieve (see adaptive.py)
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,11 @@ class Node:
     parent: int | None
     segments: tuple[Segment, ...]  # how the parent reached this node (empty for a root)
 
+    @property
+    def leaf_id(self) -> tuple:
+        """(state name, leaf key): one leaf of one state's foliation."""
+        return (self.state.name, self.leaf)
+
 
 class Tree:
     """One RRT tree; `weights` scale configuration coordinates in the distance."""

@@ -1,0 +1,139 @@
+"""The plan file `leafwise.plan/1`: build it from a PlanResult, write it atomically, read it back.
+
+Beyond DESIGN's keys, each segment carries `allowed_contacts`: the sorted [geometry_a, geometry_b] pairs
+its edge lets touch (fingers on the held object, an object on its table), so `plan verify` knows them.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .roadmap import Segment
+
+FORMAT = "leafwise.plan/1"
+STATS_FIRST = ("planning_time_s", "iterations", "nodes", "leaves", "e_distri", "e_foliation")
+TIME_STATS = ("planning_time_s", "total_time_s")  # the only values that differ between identical runs
+
+
+class PlanFileError(ValueError):
+    """A file that is not a readable `leafwise.plan/1` plan."""
+
+
+def _jsonable(value):
+    """numpy scalars and arrays to Python; non-finite floats to None (JSON has no inf or nan)."""
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        return float(value) if math.isfinite(value) else None
+    return value
+
+
+def _stats(stats: dict) -> dict:
+    """DESIGN's stats first, in DESIGN's order, then the planner's others sorted by name."""
+    out = {k: _jsonable(stats.get(k)) for k in STATS_FIRST}
+    out.update({k: _jsonable(stats[k]) for k in sorted(stats) if k not in out})
+    return out
+
+
+def segment_state(segment: Segment) -> str:
+    """The main state whose constraints hold along the motion: the source if main, else the target if main."""
+    edge = segment.edge
+    if not edge.source.waypoint:
+        return edge.source.name
+    return edge.target.name if not edge.target.waypoint else edge.source.name
+
+
+def _segment(segment: Segment) -> dict:
+    edge = segment.edge
+    contacts = sorted(sorted(pair) for pair in edge.allowed_contacts)
+    return {
+        "edge": edge.name,
+        "state": segment_state(segment),
+        "from": edge.source.name,
+        "to": edge.target.name,
+        "grasps": [g.to_json() for g in edge.grasps],
+        "allowed_contacts": [list(p) for p in contacts],
+        "configurations": [[float(v) for v in q] for q in segment.configurations],  # (k, nq)
+    }
+
+
+def plan_to_json(problem, result, task_path: str, task_text: str, seed: int) -> dict:
+    """The plan file's content for `result`, planned on `problem` from the task at `task_path`."""
+    scene = problem.scene
+    return {
+        "format": FORMAT,
+        "task": task_path,
+        "task_sha256": hashlib.sha256(task_text.encode("utf-8")).hexdigest(),
+        "seed": int(seed),
+        "solved": bool(result.solved),
+        "stats": _stats(result.stats),
+        "scene": {
+            "models": [spec.to_json() for spec in scene.specs],
+            "package_dirs": [str(d) for d in scene.package_dirs],
+        },
+        "joints": [{"name": name, "nq": int(nq)} for name, _, nq, _ in scene.joints()],
+        "segments": [_segment(s) for s in result.segments],
+    }
+
+
+def _dump(value, indent: int = 0) -> str:
+    """JSON with containers indented and flat lists of numbers or strings on one line; floats by repr."""
+    pad, inner = " " * indent, " " * (indent + 1)
+    if isinstance(value, dict):
+        if not value:
+            return "{}"
+        items = [f"{inner}{json.dumps(k)}: {_dump(v, indent + 1)}" for k, v in value.items()]
+        return "{\n" + ",\n".join(items) + "\n" + pad + "}"
+    if isinstance(value, list):
+        if all(not isinstance(v, (dict, list)) for v in value):
+            return "[" + ", ".join(_dump(v) for v in value) + "]"
+        return "[\n" + ",\n".join(inner + _dump(v, indent + 1) for v in value) + "\n" + pad + "]"
+    return json.dumps(value, allow_nan=False)  # float repr: byte-identical for identical values
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def write_plan(path, data: dict) -> None:
+    """Write `data` to `path` atomically: a temporary file in the same directory, then os.replace."""
+    path = Path(path)
+    text = _dump(_jsonable(data)) + "\n"
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it 0600; a plan is an ordinary file
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def read_plan(path) -> dict:
+    """The plan at `path`; PlanFileError when it is not JSON or not `leafwise.plan/1`."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise PlanFileError(f"{path}: cannot read a plan: {err}") from err
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        found = data.get("format") if isinstance(data, dict) else type(data).__name__
+        raise PlanFileError(f"{path}: format is {found!r}, expected {FORMAT!r}")
+    return data

@@ -53,8 +53,8 @@ class Planner:
 
     # -- the loop ----------------------------------------------------------------------------------------
     def solve(self) -> PlanResult:
-        t0 = time.perf_counter()
         self.observer.on_start(self.problem)
+        t0 = time.perf_counter()
         self._add_root(START, self.problem.q_start, self.problem.start_state)
         self._add_goal_roots()
         found = self._connect_roots()

@@ -10,6 +10,7 @@ import pytest
 import scenes
 from leafwise.runtime import constraints as constraints_module
 from leafwise.runtime.constraints import (
+    CenterOfMass,
     Constraint,
     Kinematics,
     LockedJoint,
@@ -140,7 +141,21 @@ def _locked_after_continuous(tmp_path):  # a revolute joint whose q index differ
     return model, LockedJoint("locked arm", model, model.getJointId("arm"))
 
 
+def _com_in_world():  # the arm's centre of mass (the subtree of its first joint), x and y
+    scene, _ = scenes.ur5_box_table()
+    root = scene.joint_id("ur5/shoulder_pan_joint")
+    return scene.model, CenterOfMass("com", scene.model, root, 0, (True, True, False))
+
+
+def _com_in_moving_frame():  # ... expressed in a frame that moves (the box's handle)
+    scene, _ = scenes.ur5_box_table()
+    root = scene.joint_id("ur5/shoulder_pan_joint")
+    return scene.model, CenterOfMass("com", scene.model, root, scene.frame_id("box/top"), (True,) * 3)
+
+
 CASES = {
+    "centre of mass in the world": _com_in_world,
+    "centre of mass in a moving frame": _com_in_moving_frame,
     "relative pose, full mask": _grasp_full,
     "relative pose, partial mask": _grasp_partial_mask,
     "relative pose, complementary mask, non-identity target": _complement_mask_with_target,

@@ -191,12 +191,44 @@ class _Model(BaseModel):
         return self
 
 
+Row = Literal["x", "y", "z", "rx", "ry", "rz"]
+
+
+class RobotConstraint(BaseModel):
+    """A constraint on the robot alone that holds in every state; its value is kept from the start
+    configuration. `pose`: `frame` relative to `relative_to` on `rows` (translation x y z, rotation rx ry rz in
+    the start pose's axes); `com`: the robot's centre of mass in `relative_to` on rows among x y z."""
+
+    model_config = _FROZEN
+
+    name: Name
+    type: Literal["pose", "com"]
+    frame: str | None = Field(default=None, description="the constrained frame (pose only)")
+    relative_to: str = Field(default="world", description="a frame of the robot, or world")
+    rows: tuple[Row, ...] = Field(min_length=1, description="the constrained rows")
+
+    @model_validator(mode="after")
+    def _consistent(self) -> RobotConstraint:
+        if len(set(self.rows)) != len(self.rows):
+            raise PydanticCustomError("rows", "rows are listed twice")
+        if self.type == "pose" and self.frame is None:
+            raise PydanticCustomError("pose_frame", "a pose constraint needs a `frame`")
+        if self.type == "com" and (self.frame is not None or set(self.rows) - {"x", "y", "z"}):
+            raise PydanticCustomError("com_rows", "a com constraint has no `frame` and rows among x, y, z")
+        return self
+
+    def mask(self) -> tuple[bool, ...]:
+        names = ("x", "y", "z", "rx", "ry", "rz") if self.type == "pose" else ("x", "y", "z")
+        return tuple(n in self.rows for n in names)
+
+
 class Robot(_Model):
-    """A robot: its grippers hold handles."""
+    """A robot: its grippers hold handles; its `constraints` hold in every state (a humanoid's balance)."""
 
     kind: Literal["robot"]
     root_joint: Literal["fixed", "freeflyer", "planar"] = "fixed"
     grippers: tuple[Gripper, ...] = ()
+    constraints: tuple[RobotConstraint, ...] = ()
 
 
 class Object(_Model):

@@ -1,0 +1,191 @@
+"""One run: the `plan` CLI in its own process for one spec and seed, timed; its plan read and verified."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+# this interpreter, not the `plan` script: a pyenv shim in front of it (a shell script) would add its
+# own start-up to every run's wall time, and might pick another Python
+PLAN = (sys.executable, "-m", "leafwise.cli.main")
+PLAN_FORMAT = "leafwise.plan/1"
+GRACE_FACTOR, GRACE_S = 1.25, 60.0  # a run is killed after 1.25 × its time limit (as OMPL's) + 60 s of setup
+VERIFY_TIMEOUT_S = 600.0
+
+SOLVED, UNSOLVED, CRASHED = "solved", "unsolved", "crashed"
+
+
+@dataclass(frozen=True)
+class Run:
+    """What one process did. Times in [s], memory in [MB]; `stats` is the plan file's, {} if none was read."""
+
+    spec: str
+    seed: int
+    status: str  # SOLVED, UNSOLVED or CRASHED (no readable plan: error exit, signal, killed)
+    exit_code: int | None  # negative: killed by that signal
+    wall_time_s: float  # the whole process: interpreter start, imports, compile, plan, write
+    cpu_time_s: float  # user + system time of the process
+    peak_rss_mb: float  # maximum resident set size of the process
+    stats: dict
+    segments: int
+    configurations: int
+    verified: bool | None  # `plan verify` on a solved plan; None when there was nothing to verify
+    error: str  # why a run crashed or a plan failed verification, else ""
+    plan_file: str
+
+    @property
+    def solved(self) -> bool:
+        return self.status == SOLVED
+
+    @property
+    def planning_time_s(self) -> float | None:
+        """The search alone (stats.planning_time_s): no imports, compile, shortcut or file writing."""
+        return self.stats.get("planning_time_s")
+
+    @property
+    def shortcut_time_s(self) -> float | None:
+        """Path shortcutting after the search (stats.total_time_s − stats.planning_time_s), if solved."""
+        total, planning = self.stats.get("total_time_s"), self.planning_time_s
+        return None if total is None or planning is None or not self.solved else total - planning
+
+    @property
+    def cpu_share(self) -> float:
+        """CPU time / wall time: about 1 for a process that had a CPU to itself, less when it had to wait."""
+        return self.cpu_time_s / self.wall_time_s if self.wall_time_s > 0 else 0.0
+
+    @property
+    def overhead_time_s(self) -> float | None:
+        """Everything but the search: wall time − planning time (model loading and graph building mostly)."""
+        return None if self.planning_time_s is None else self.wall_time_s - self.planning_time_s
+
+
+@dataclass(frozen=True)
+class _Process:
+    exit_code: int
+    wall_time_s: float
+    cpu_time_s: float
+    peak_rss_mb: float
+    killed: bool
+
+
+def _run_process(cmd: list[str], timeout_s: float, log: Path) -> _Process:
+    """Run `cmd` with its output to `log`; kill it after `timeout_s`. Reaps it with wait4 for its rusage."""
+    lock, state = threading.Lock(), {"exited": False, "killed": False}
+    with open(log, "wb") as out:
+        t0 = time.perf_counter()
+        proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=out, stderr=subprocess.STDOUT)
+
+        def kill() -> None:
+            with lock:  # the pid is still ours while not reaped (a zombie at worst): no reuse race
+                if not state["exited"]:
+                    state["killed"] = True
+                    os.kill(proc.pid, signal.SIGKILL)
+
+        timer = threading.Timer(timeout_s, kill)
+        timer.start()
+        os.waitid(os.P_PID, proc.pid, os.WEXITED | os.WNOWAIT)  # wait, but leave it to reap below
+        wall = time.perf_counter() - t0
+        with lock:
+            state["exited"] = True
+        timer.cancel()
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)  # Popen must not wait for it again
+    return _Process(
+        proc.returncode, wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024, state["killed"]
+    )
+
+
+def _error_line(path: Path) -> str:
+    """The process output's first line that says `error`, else its last line."""
+    try:
+        lines = [line.strip() for line in path.read_text(errors="replace").splitlines() if line.strip()]
+    except OSError:
+        return ""
+    return next((line for line in lines if "error" in line.lower()), lines[-1] if lines else "")
+
+
+def _read_plan(path: Path) -> tuple[dict | None, str]:
+    try:
+        data = json.loads(path.read_text())
+    except FileNotFoundError:
+        return None, "no plan file written"
+    except (OSError, ValueError) as err:
+        return None, f"unreadable plan file: {err}"
+    if data.get("format") != PLAN_FORMAT:
+        return None, f"plan file format {data.get('format')!r}, not {PLAN_FORMAT!r}"
+    return data, ""
+
+
+def verify(plan: Path) -> tuple[bool, str]:
+    """`plan verify` in its own process: (ok, the first problem it reports or why it could not run)."""
+    try:
+        done = subprocess.run(
+            [*PLAN, "verify", str(plan), "--quiet"],
+            capture_output=True,
+            text=True,
+            timeout=VERIFY_TIMEOUT_S,
+            stdin=subprocess.DEVNULL,
+        )
+    except subprocess.TimeoutExpired:
+        return False, f"plan verify took more than {VERIFY_TIMEOUT_S:g} s"
+    if done.returncode == 0:
+        return True, ""
+    lines = [line.strip() for line in done.stderr.splitlines() if line.strip()]
+    first = lines[1] if done.returncode == 1 and len(lines) > 1 else (lines[-1] if lines else "")
+    return False, f"verify (exit {done.returncode}): {first}"
+
+
+def run_once(spec: str, seed: int, time_limit_s: float, plans_dir: Path) -> Run:
+    """Plan `spec` with `seed` in a new process (`plan run SPEC --seed N ...`); read its plan, verify it."""
+    plan = plans_dir / f"{Path(spec).stem}.seed{seed}.plan.json"
+    log = plan.with_suffix("").with_suffix(".log")
+    plan.unlink(missing_ok=True)  # never read a previous run's plan
+    cmd = [
+        *PLAN,
+        "run",
+        spec,
+        "--seed",
+        str(seed),
+        "--out",
+        str(plan),
+        "--time-limit",
+        f"{time_limit_s:g}",
+        "--no-rrd",
+        "--quiet",
+    ]
+    p = _run_process(cmd, time_limit_s * GRACE_FACTOR + GRACE_S, log)
+    data, error = _read_plan(plan)
+    if p.killed:
+        data, error = None, f"killed after {p.wall_time_s:.0f} s (time limit {time_limit_s:g} s)"
+    elif p.exit_code not in (0, 1):
+        data, error = None, f"exit {p.exit_code}: {_error_line(log)}"
+    status = CRASHED if data is None else (SOLVED if data["solved"] else UNSOLVED)
+    if data is not None and (p.exit_code == 0) != bool(data["solved"]):
+        error = f"exit {p.exit_code} disagrees with solved={data['solved']} in the plan file"
+    verified = None
+    if status == SOLVED:
+        verified, problem = verify(plan)
+        error = error or problem
+    segments = (data or {}).get("segments", [])
+    return Run(
+        spec=spec,
+        seed=seed,
+        status=status,
+        exit_code=p.exit_code,
+        wall_time_s=p.wall_time_s,
+        cpu_time_s=p.cpu_time_s,
+        peak_rss_mb=p.peak_rss_mb,
+        stats=(data or {}).get("stats") or {},
+        segments=len(segments),
+        configurations=sum(len(s.get("configurations", [])) for s in segments),
+        verified=verified,
+        error=error,
+        plan_file=str(plan),
+    )

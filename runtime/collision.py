@@ -1,4 +1,4 @@
-"""Collision checking per set of allowed contacts: one GeometryData per set, pairs switched off in it."""
+"""Collision checking per set of allowed contacts: one GeometryData (and broadphase) per set, pairs off in it."""
 
 from __future__ import annotations
 
@@ -16,6 +16,7 @@ class CollisionChecker:
         self.model, self.geom = scene.model, scene.collision
         self.data = self.model.createData()
         self._datas: dict[frozenset, pin.GeometryData] = {}
+        self._managers: dict[frozenset, object] = {}  # pinocchio broadphase managers, one per GeometryData
         self._pair_index = {}
         for k, cp in enumerate(self.geom.collisionPairs):
             a = self.geom.geometryObjects[cp.first].name
@@ -35,10 +36,21 @@ class CollisionChecker:
             self._datas[allowed] = gd
         return gd
 
+    def _manager(self, allowed: frozenset):
+        manager = self._managers.get(allowed)
+        if manager is None:
+            gd = self._geometry_data(allowed)
+            manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(self.model, self.geom, gd)
+            self._managers[allowed] = manager
+        return manager
+
     def free(self, q: np.ndarray, allowed: frozenset = frozenset()) -> bool:
+        """No active pair collides at q (the broadphase skips far-apart pairs; it honours inactive pairs)."""
         self.checks += 1
-        gd = self._geometry_data(allowed)
-        return not pin.computeCollisions(self.model, self.data, self.geom, gd, q, True)
+        manager = self._manager(allowed)
+        pin.updateGeometryPlacements(self.model, self.data, self.geom, self._datas[allowed], q)
+        manager.update(False)
+        return not pin.computeCollisions(manager, True)
 
     def colliding_pairs(self, q: np.ndarray, allowed: frozenset = frozenset()) -> list[tuple[str, str]]:
         """Every colliding active pair by geometry names (for reports and `plan verify`)."""

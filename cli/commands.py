@@ -29,9 +29,16 @@ def run(args) -> int:
 
     spec = _spec_path(args.spec)
     if args.time_limit is not None and args.time_limit <= 0:
-        raise CompileError(f"--time-limit must be positive, not {args.time_limit:g}", None, "e.g. --time-limit 30")
-    compiled = compile_task(str(spec)).with_settings(seed=args.seed, time_limit=args.time_limit,
-                                                      max_iterations=args.iterations)
+        raise CompileError(
+            f"--time-limit must be positive, not {args.time_limit:g}", None, "e.g. --time-limit 30"
+        )
+    if args.iterations is not None and args.iterations <= 0:
+        raise CompileError(
+            f"--iterations must be positive, not {args.iterations}", None, "e.g. --iterations 5000"
+        )
+    compiled = compile_task(str(spec)).with_settings(
+        seed=args.seed, time_limit=args.time_limit, max_iterations=args.iterations
+    )
     out = Path(args.out) if args.out else _default_out(spec)
     rrd = None if args.no_rrd else (Path(args.rrd) if args.rrd else out.with_suffix("").with_suffix(".rrd"))
     recorder = None
@@ -50,13 +57,18 @@ def run(args) -> int:
 
 def _report(result, out: Path, rrd: Path | None) -> str:
     s = result.stats
-    head = (f"solved in {s['planning_time_s']:.2f} s" if result.solved
-            else f"no plan found within the budget ({s['planning_time_s']:.1f} s)")
+    head = (
+        f"solved in {s['planning_time_s']:.2f} s"
+        if result.solved
+        else f"no plan found within the budget ({s['planning_time_s']:.1f} s)"
+    )
     lines = [f"{head}: {s['iterations']} iterations, {s['nodes']} nodes, {s['leaves']} leaves explored"]
     lines += [f"  {n:6d} nodes in {state}" for state, n in s["nodes_per_state"].items()]
     if result.solved:
-        lines.append(f"  {len(result.segments)} segments, "
-                     f"{sum(len(seg.configurations) for seg in result.segments)} configurations")
+        lines.append(
+            f"  {len(result.segments)} segments, "
+            f"{sum(len(seg.configurations) for seg in result.segments)} configurations"
+        )
     lines.append(f"plan: {out}")
     if rrd is not None:
         lines.append(f"recording: {rrd}")
@@ -66,8 +78,10 @@ def _report(result, out: Path, rrd: Path | None) -> str:
 def check(args) -> int:
     compiled = compile_task(str(_spec_path(args.spec)))
     g = compiled.graph
-    print(f"{args.spec}: ok: {len(g.main_states())} states ({len(g.states)} with waypoints), {len(g.edges)} edges, "
-          f"{compiled.problem.scene.model.nq} configuration variables")
+    print(
+        f"{args.spec}: ok: {len(g.main_states())} states ({len(g.states)} with waypoints), "
+        f"{len(g.edges)} edges, {compiled.problem.scene.model.nq} configuration variables"
+    )
     return EXIT_SOLVED
 
 
@@ -82,13 +96,18 @@ def graph(args) -> int:
 
 
 def verify(args) -> int:
-    from leafwise.runtime.plan_file import read_plan
+    from leafwise.runtime.plan_file import PlanFileError, read_plan
     from leafwise.runtime.verify import verify_plan
 
     path = Path(args.plan)
     if not path.is_file():
         raise CompileError(f"no such file: {args.plan}", None, "give a plan file written by `plan SPEC`")
-    report = verify_plan(read_plan(path))
+    try:
+        report = verify_plan(read_plan(path))
+    # not JSON or not leafwise.plan/1 (PlanFileError), or a key or value of the wrong kind inside
+    except (PlanFileError, KeyError, TypeError, ValueError) as err:
+        message = str(err) if isinstance(err, PlanFileError) else f"{args.plan}: not a plan file: {err!r}"
+        raise CompileError(message, None, "give a plan file written by `plan SPEC`") from err
     if report.ok:
         _say(args, f"{args.plan}: ok ({report.checked})")
         return EXIT_SOLVED

@@ -58,6 +58,10 @@ def _read(path: Path, span: Span | None) -> str:
         else:
             hint = f"folder {folder} does not exist"
         raise CompileError(f"affordance file '{path}' not found", span, hint) from err
+    except IsADirectoryError as err:
+        names = sorted(p.name for p in path.iterdir() if p.suffix in (".yaml", ".yml"))
+        hint = f"import one of its files: {', '.join(names)}" if names else "it holds no .yaml file"
+        raise CompileError(f"'{path}' is a folder, not an affordance file", span, hint) from err
     except (OSError, UnicodeDecodeError) as err:
         raise CompileError(f"cannot read affordance file '{path}': {err}", span) from err
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-
 from leafwise.runtime.collision import CollisionChecker
 from leafwise.runtime.graph import ConstraintGraph
 from leafwise.runtime.problem import Goal, PlannerSettings, Problem
@@ -31,19 +30,44 @@ class CompiledTask:
 
     def with_settings(self, **changes) -> CompiledTask:
         changes = {k: v for k, v in changes.items() if v is not None}
-        return replace(self, resolved=replace(self.resolved, settings=replace(self.resolved.settings, **changes)))
+        return replace(
+            self, resolved=replace(self.resolved, settings=replace(self.resolved.settings, **changes))
+        )
 
 
 def _section(task: st.TaskFile, keyword: str):
     return next((s.span for s in task.sections if s.keyword == keyword), None)
 
 
-def _check_free(task, problem: Problem, q: np.ndarray, state, where: str) -> None:
+def _check_free(task, problem: Problem, q: np.ndarray, state, where: str, moved=frozenset()) -> None:
+    """`q` collides nowhere, apart from pairs with a geometry in `moved` (the planner will move those)."""
     pairs = CollisionChecker(problem.scene).colliding_pairs(q, state.allowed_contacts)
+    pairs = [(a, b) for a, b in pairs if a not in moved and b not in moved]
     if pairs:
         shown = ", ".join(f"{a} / {b}" for a, b in pairs[:4]) + (" ..." if len(pairs) > 4 else "")
-        raise CompileError(f"the {where} configuration is in collision: {shown}", _section(task, where),
-                           "move the models apart or change the joint values")
+        raise CompileError(
+            f"the {where} configuration is in collision: {shown}",
+            _section(task, where),
+            "move the models apart or change the joint values",
+        )
+
+
+def _moved_geometries(resolved: ResolvedTask) -> frozenset[str]:
+    """Geometries a free goal joint moves: those below a joint (or its ancestors) with a free coordinate."""
+    model, geom = resolved.scene.model, resolved.scene.collision
+    free = {
+        jid
+        for jid in range(1, model.njoints)
+        if resolved.goal_free[model.joints[jid].idx_q : model.joints[jid].idx_q + model.joints[jid].nq].any()
+    }
+    moved = set()
+    for g in geom.geometryObjects:
+        jid = g.parentJoint
+        while jid > 0 and jid not in free:
+            jid = model.parents[jid]
+        if jid > 0:
+            moved.add(g.name)
+    return frozenset(moved)
 
 
 def compile_task(path: str) -> CompiledTask:
@@ -53,9 +77,14 @@ def compile_task(path: str) -> CompiledTask:
     graph = build_graph(resolved.graph, resolved.scene)
     free_state = next(s for s in graph.main_states() if not s.grasps)
     weights = np.ones(resolved.scene.model.nq)
-    problem = Problem(resolved.scene, graph, resolved.q_start, free_state,
-                      Goal(free_state, resolved.goal_template, resolved.goal_free), weights)
+    problem = Problem(
+        resolved.scene,
+        graph,
+        resolved.q_start,
+        free_state,
+        Goal(free_state, resolved.goal_template, resolved.goal_free),
+        weights,
+    )
     _check_free(task, problem, resolved.q_start, free_state, "scene")
-    if not resolved.goal_free.any():
-        _check_free(task, problem, resolved.goal_template, free_state, "goal")
+    _check_free(task, problem, resolved.goal_template, free_state, "goal", _moved_geometries(resolved))
     return CompiledTask(task, resolved, graph, problem)

@@ -1,4 +1,4 @@
-"""User-facing errors: every mistake in a spec, an affordance file or a flag is a `CompileError` with a span."""
+"""User-facing errors: every mistake in a spec, an affordance file or a flag is a located `CompileError`."""
 
 from __future__ import annotations
 
@@ -26,10 +26,11 @@ class LeafwiseError(Exception):
 
 
 class CompileError(LeafwiseError):
-    """A user's mistake, located in a file: printed as `path:line:col: error: message`, the line, a caret, a hint."""
+    """A user's mistake: printed as `path:line:col: error: message`, the source line, a caret, a hint."""
 
-    def __init__(self, message: str, span: Span | None = None, hint: str | None = None,
-                 source: str | None = None):
+    def __init__(
+        self, message: str, span: Span | None = None, hint: str | None = None, source: str | None = None
+    ):
         super().__init__(message)
         self.message = message
         self.span = span
@@ -46,7 +47,7 @@ class CompileError(LeafwiseError):
             width = 1
             if self.span.end_line == self.span.line and self.span.end_column:
                 width = max(1, self.span.end_column - self.span.column)
-            lines.append(f"  {text}")
+            lines.append(f"  {text}".rstrip())
             lines.append("  " + " " * (self.span.column - 1) + "^" * width)
         if self.hint:
             lines.append(f"  hint: {self.hint}")
@@ -59,7 +60,7 @@ class CompileError(LeafwiseError):
                 source = Path(self.span.path).read_text(encoding="utf-8")
             except (OSError, UnicodeDecodeError):
                 return None
-        all_lines = source.splitlines()
+        all_lines = source.splitlines() or [""]  # an empty file still shows a caret at 1:1
         if 1 <= self.span.line <= len(all_lines):
             return all_lines[self.span.line - 1].expandtabs(1)
         return None
@@ -71,6 +72,8 @@ class CompileError(LeafwiseError):
 def closest(name: str, candidates, n: int = 6) -> list[str]:
     """Candidates ordered by similarity to `name` (closest first), all of them when few."""
     candidates = list(dict.fromkeys(candidates))
+    if not candidates:
+        return []
     close = difflib.get_close_matches(name, candidates, n=len(candidates), cutoff=0.0)
     return close[:n]
 
@@ -83,3 +86,10 @@ def names_hint(kind: str, name: str, candidates) -> str:
     more = len(set(candidates)) - len(options)
     tail = f" (and {more} more)" if more > 0 else ""
     return f"{kind}s are: " + ", ".join(options) + tail
+
+
+def part_span(name, index: int) -> Span:
+    """The span of part `index` of a dotted `syntax.Name` written on one line (`ur6` in `ur6.elbow_joint`)."""
+    span = name.span
+    start = span.column + sum(len(part) + 1 for part in name.parts[:index])
+    return Span(span.path, span.line, start, span.line, start + len(name.parts[index]))

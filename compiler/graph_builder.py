@@ -154,27 +154,34 @@ class GraphBuilder:
         return ConstraintGraph(states, tuple(self.edges), self.global_constraints, self._weighted())
 
     def _weighted(self) -> dict[str, tuple[Transition, ...]]:
-        names = [name for ts in self.transitions.values() for _, name, _ in ts]
+        names = [name for _, name, _ in chain.from_iterable(self.transitions.values())]
         for name, w in self.spec.edge_weights.items():
             if name not in names:
                 raise CompileError(f"no edge is named {name!r}", w.span, names_hint("edge", name, names))
         out = {}
         for state, ts in self.transitions.items():
             weights = [self._weight(name, kind) for _, name, kind in ts]
-            total = sum(weights)
-            if total <= 0:
-                raise CompileError(f"every transition out of state {state!r} has probability 0",
-                                   next(chain((w.span for w in self.spec.kind_weights.values()), [None])))
-            out[state] = tuple(Transition(name, kind, tuple(edges), w / total)
-                               for (edges, name, kind), w in zip(ts, weights, strict=True))
+            total = sum(value for value, _ in weights)
+            if total <= 0:  # every weight was written: point at the last statement, the one that zeroed it
+                span = max(
+                    (s for _, s in weights if s is not None), key=lambda s: (s.line, s.column), default=None
+                )
+                listed = ", ".join(f'"{name}" ({kind})' for _, name, kind in ts)
+                raise CompileError(
+                    f"every transition out of state {state!r} has probability 0",
+                    span,
+                    f"its transitions are: {listed}; give one a probability above 0",
+                )
+            out[state] = tuple(
+                Transition(name, kind, tuple(edges), value / total)
+                for (edges, name, kind), (value, _) in zip(ts, weights, strict=True)
+            )
         return out
 
-    def _weight(self, name: str, kind: str) -> float:
-        if name in self.spec.edge_weights:
-            return self.spec.edge_weights[name].value
-        if kind in self.spec.kind_weights:
-            return self.spec.kind_weights[kind].value
-        return 1.0
+    def _weight(self, name: str, kind: str) -> tuple[float, object]:
+        """A transition's probability weight and the span of the statement that set it (None: default)."""
+        w = self.spec.edge_weights.get(name) or self.spec.kind_weights.get(kind)
+        return (w.value, w.span) if w is not None else (1.0, None)
 
 
 def build_graph(spec: GraphSpec, scene: Scene, global_constraints=()) -> ConstraintGraph:

@@ -1,4 +1,4 @@
-"""Name resolution: a parsed task and its affordance files become a ResolvedTask bound to the composite model."""
+"""Name resolution: a parsed task and its affordance files become a ResolvedTask on the composite model."""
 
 from __future__ import annotations
 
@@ -7,16 +7,15 @@ from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
-
 from leafwise.runtime.scene import FrameSpec, ModelSpec, Scene
 
 from . import syntax as st
 from .affordance_loader import LoadedAffordance, check_names, load_affordance
-from .affordances import Environment, Object, Robot
-from .errors import CompileError, names_hint
+from .errors import CompileError, Span
 from .packages import package_dirs
-from .resolved import GripperInfo, HandleInfo, ObjectInfo, ResolvedTask, SurfaceInfo
+from .placements import objects, placements
 from .resolve_scene import ConfigurationBuilder
+from .resolved import GripperInfo, HandleInfo, ResolvedTask, SurfaceInfo
 from .rules import graph_spec
 from .settings import planner_settings
 
@@ -36,48 +35,46 @@ class Catalogue:
 def _load_imports(task: st.TaskFile) -> dict[str, LoadedAffordance]:
     base = Path(task.path).parent
     loaded: dict[str, LoadedAffordance] = {}
+    files: dict[Path, st.Import] = {}
     for imp in task.imports:
+        path = (base / imp.path).resolve()
+        if path in files:
+            first = files[path]
+            spelt = f" as {first.path!r}" if first.path != imp.path else ""
+            raise CompileError(
+                f"{imp.path!r} is imported twice",
+                imp.span,
+                f"it is first imported{spelt} at line {first.span.line}, column {first.span.column}; "
+                "remove one",
+            )
+        files[path] = imp
         item = load_affordance(base / imp.path, imp.span)
         name = item.affordance.name
         if name in loaded:
-            raise CompileError(f"two imported files define a model named {name!r}", imp.span,
-                               f"the first is {loaded[name].path}; rename one with `name:`")
+            raise CompileError(
+                f"two imported files define a model named {name!r}",
+                imp.span,
+                f"the first is {loaded[name].path}; rename one with `name:`",
+            )
         loaded[name] = item
     return dict(sorted(loaded.items(), key=lambda kv: KIND_ORDER[kv[1].affordance.kind]))
-
-
-def _placements(task: st.TaskFile, loaded: dict[str, LoadedAffordance]) -> dict[str, tuple[float, ...]]:
-    """World placements [XYZQUAT] of fixed-root models from `<model> at ...` in the scene."""
-    out = {}
-    for item in task.scene:
-        if isinstance(item, st.Placed):
-            name = item.model.text
-            if name not in loaded:
-                raise CompileError(f"unknown model {name!r}", item.model.span, names_hint("model", name, loaded))
-            if getattr(loaded[name].affordance, "root_joint", "fixed") == "fixed":
-                out[name] = pose_of(item.pose)
-    return out
-
-
-def pose_of(pose: st.Pose) -> tuple[float, ...]:
-    xyz = np.array([n.value for n in pose.xyz])
-    if pose.quat is not None:
-        quat = pin.Quaternion(*(n.value for n in pose.quat[3:]), *(n.value for n in pose.quat[:3]))
-        quat.normalize()
-        rotation = quat.matrix()
-    elif pose.rpy is not None:
-        rotation = pin.rpy.rpyToMatrix(*(n.value for n in pose.rpy))
-    else:
-        rotation = np.eye(3)
-    return tuple(float(v) for v in pin.SE3ToXYZQUAT(pin.SE3(rotation, xyz)))
 
 
 def _model_specs(loaded, placements) -> list[ModelSpec]:
     specs = []
     for name, item in loaded.items():
         a = item.affordance
-        specs.append(ModelSpec(name, a.kind, str(item.urdf), str(item.srdf) if item.srdf else None, getattr(a, "root_joint", "fixed"),
-                               placements.get(name, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)), f"{name}/"))
+        specs.append(
+            ModelSpec(
+                name,
+                a.kind,
+                str(item.urdf),
+                str(item.srdf) if item.srdf else None,
+                getattr(a, "root_joint", "fixed"),
+                placements.get(name, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)),
+                f"{name}/",
+            )
+        )
     return specs
 
 
@@ -95,7 +92,9 @@ def _frames(loaded) -> list[FrameSpec]:
 
 
 def _geometries_on(scene: Scene, links: set[str]) -> tuple[str, ...]:
-    return tuple(g.name for g in scene.collision.geometryObjects if scene.model.frames[g.parentFrame].name in links)
+    return tuple(
+        g.name for g in scene.collision.geometryObjects if scene.model.frames[g.parentFrame].name in links
+    )
 
 
 def _catalogue(loaded, scene: Scene) -> Catalogue:
@@ -106,72 +105,87 @@ def _catalogue(loaded, scene: Scene) -> Catalogue:
         for g in getattr(a, "grippers", ()):
             links = {p + link for link in g.contact_links}
             grippers[f"{name}.{g.name}"] = GripperInfo(
-                f"{name}.{g.name}", name, f"{p}gripper:{g.name}", p + g.frame, g.pose, g.clearance,
-                _geometries_on(scene, links))
+                f"{name}.{g.name}",
+                name,
+                f"{p}gripper:{g.name}",
+                p + g.frame,
+                g.pose,
+                g.clearance,
+                _geometries_on(scene, links),
+            )
         for h in getattr(a, "handles", ()):
             handles[f"{name}.{h.name}"] = HandleInfo(
-                f"{name}.{h.name}", name, f"{p}handle:{h.name}", p + h.frame, h.pose, h.clearance,
-                h.approach, h.mask, h.offset)
+                f"{name}.{h.name}",
+                name,
+                f"{p}handle:{h.name}",
+                p + h.frame,
+                h.pose,
+                h.clearance,
+                h.approach,
+                h.mask,
+                h.offset,
+            )
         for c in a.contacts:
             frame = pin.XYZQUATToSE3(np.array(c.frame()))
             polygon = tuple(tuple(frame.actInv(np.array(v))[:2]) for v in c.polygon)
             surfaces[f"{name}.{c.name}"] = SurfaceInfo(
-                f"{name}.{c.name}", name, f"{p}contact:{c.name}", _geometries_on(scene, {p + c.link}), polygon)
+                f"{name}.{c.name}", name, f"{p}contact:{c.name}", _geometries_on(scene, {p + c.link}), polygon
+            )
     return Catalogue(loaded, grippers, handles, surfaces)
-
-
-def _objects(task: st.TaskFile, cat: Catalogue, scene: Scene) -> tuple[ObjectInfo, ...]:
-    rests = {i.object.text: i for i in task.scene if isinstance(i, st.OnSurface)}
-    out = []
-    for name, item in cat.loaded.items():
-        a = item.affordance
-        if not isinstance(a, Object):
-            continue
-        geoms = tuple(g for g, owner in scene.geometry_owner.items() if owner == name)
-        joints = tuple(j for j, *_ in scene.joints() if j.startswith(f"{name}/"))
-        if a.root_joint == "fixed":
-            out.append(ObjectInfo(name, True, joints, geoms, None, None))
-            continue
-        if name not in rests:
-            raise CompileError(f"object {name!r} must rest on a surface in the scene",
-                               _section_span(task, "scene"), f"write `{name} on <environment>.<surface> at (x, y)`")
-        item_on = rests[name]
-        contact = next((s for s in cat.surfaces.values() if s.owner == name), None)
-        if contact is None:
-            raise CompileError(f"object {name!r} has no contact surface to rest on", item_on.span,
-                               f"add a `contacts:` polygon to {item.path.name}")
-        out.append(ObjectInfo(name, False, joints, geoms, contact, _surface(cat, item_on.surface)))
-    return tuple(out)
-
-
-def _surface(cat: Catalogue, name: st.Name) -> SurfaceInfo:
-    surfaces = {k: v for k, v in cat.surfaces.items()
-                if isinstance(cat.loaded[v.owner].affordance, (Environment, Object, Robot))}
-    if name.text not in surfaces:
-        raise CompileError(f"unknown surface {name.text!r}", name.span, names_hint("surface", name.text, surfaces))
-    return surfaces[name.text]
 
 
 def _section_span(task: st.TaskFile, keyword: str):
     return next((s.span for s in task.sections if s.keyword == keyword), None)
 
 
+def _check_goal(task: st.TaskFile) -> None:
+    """A task says where things should end up: an empty or missing `goal` block is a mistake."""
+    if task.goal:
+        return
+    goal, scene = _section_span(task, "goal"), _section_span(task, "scene")
+    if goal is not None:
+        span = Span(goal.path, goal.line, goal.column, goal.line, goal.column + len("goal"))
+    elif scene is not None and scene.end_line is not None:
+        span = Span(scene.path, scene.end_line, scene.end_column)  # just after the scene block
+    else:
+        span = Span(task.path, 1, 1)
+    raise CompileError(
+        "the task has no goal", span, "add e.g. `goal { box on table.top at (x, y) }`", source=task.text
+    )
+
+
 def resolve(task: st.TaskFile) -> ResolvedTask:
     """Check every name of `task` against its affordance files and the models they load."""
     loaded = _load_imports(task)
     if not loaded:
-        raise CompileError("the task imports no affordance file", None,
-                           'start with `import "affordances/<robot>.yaml", ...`')
-    specs = _model_specs(loaded, _placements(task, loaded))
+        raise CompileError(
+            "the task imports no affordance file",
+            Span(task.path, 1, 1),
+            'start with `import "affordances/<robot>.yaml", ...`',
+            source=task.text,
+        )
+    specs = _model_specs(loaded, placements(task, loaded))
     scene = _build_scene(specs, _frames(loaded), task)
     cat = _catalogue(loaded, scene)
-    objects = _objects(task, cat, scene)
-    spec = graph_spec(task, cat, objects)
-    configs = ConfigurationBuilder(task, cat, scene, objects)
+    objs = objects(task, cat, scene, _section_span(task, "scene"))
+    spec = graph_spec(task, cat, objs)
+    configs = ConfigurationBuilder(task, cat, scene, objs)
     q_start = configs.start()
+    _check_goal(task)
     template, free = configs.goal(q_start)
-    return ResolvedTask(task.path, task.text, tuple(specs), tuple(_frames(loaded)), tuple(package_dirs()), spec,
-                        q_start, template, free, planner_settings(task), scene)
+    return ResolvedTask(
+        task.path,
+        task.text,
+        tuple(specs),
+        tuple(_frames(loaded)),
+        tuple(package_dirs()),
+        spec,
+        q_start,
+        template,
+        free,
+        planner_settings(task),
+        scene,
+    )
 
 
 def _build_scene(specs, frames, task) -> Scene:

@@ -8,7 +8,8 @@ import pinocchio as pin
 
 from . import syntax as st
 from .affordances import Robot
-from .errors import CompileError, names_hint
+from .errors import CompileError, Span, names_hint, part_span
+from .placements import place_hint
 
 _FLIP = pin.SE3(pin.utils.rotate("x", np.pi), np.zeros(3))
 WORKSPACE_MARGIN = 1.0  # [m] around the surfaces and robot bases, for free-flying objects
@@ -24,13 +25,25 @@ class ConfigurationBuilder:
     def _joint(self, name: st.Name) -> int:
         model_name, *rest = name.parts
         if model_name not in self.cat.loaded:
-            raise CompileError(f"unknown model {model_name!r}", name.span,
-                               names_hint("model", model_name, self.cat.loaded))
+            raise CompileError(
+                f"unknown model {model_name!r}",
+                part_span(name, 0),
+                names_hint("model", model_name, self.cat.loaded),
+            )
         full = f"{model_name}/{'.'.join(rest)}"
-        joints = [j[len(model_name) + 1:] for j, *_ in self.scene.joints() if j.startswith(f"{model_name}/")]
-        if not rest or full not in [j for j, *_ in self.scene.joints()]:
-            raise CompileError(f"model {model_name!r} has no joint {'.'.join(rest)!r}", name.span,
-                               names_hint("joint", ".".join(rest), joints))
+        joints = [j[len(model_name) + 1 :] for j, *_ in self.scene.joints() if j.startswith(f"{model_name}/")]
+        if not rest:
+            raise CompileError(
+                f"{model_name!r} is a model, not a joint",
+                name.span,
+                f"write `{model_name}.<joint> = value`; joints are: {', '.join(joints) or 'none'}",
+            )
+        if full not in [j for j, *_ in self.scene.joints()]:
+            raise CompileError(
+                f"model {model_name!r} has no joint {'.'.join(rest)!r}",
+                name.span,
+                names_hint("joint", ".".join(rest), joints),
+            )
         return self.scene.joint_id(full)
 
     def _set_joint(self, q: np.ndarray, item: st.JointValue) -> list[int]:
@@ -42,28 +55,56 @@ class ConfigurationBuilder:
         elif j.nq == 1:
             lo, hi = self.model.lowerPositionLimit[j.idx_q], self.model.upperPositionLimit[j.idx_q]
             if not lo - 1e-9 <= v <= hi + 1e-9:
-                raise CompileError(f"{item.joint.text} = {v:.4g} is outside the joint's limits", item.value.span,
-                                   f"limits are [{lo:.4g}, {hi:.4g}]")
+                raise CompileError(
+                    f"{item.joint.text} = {_written(self.task.text, item.value.span)} is outside "
+                    "the joint's limits",
+                    item.value.span,
+                    f"{item.joint.text} goes from {_limits(j, lo, hi)}",
+                )
             q[j.idx_q] = v
+        elif item.joint.parts[0] in [o.name for o in self.objects if not o.articulated]:
+            name = item.joint.parts[0]
+            raise CompileError(
+                f"{item.joint.text!r} is the free-flying root of {name!r}: an object is placed on "
+                "a surface, not given a joint value",
+                item.span,
+                place_hint(self.cat.loaded, name),
+            )
         else:
-            raise CompileError(f"joint {item.joint.text!r} has {j.nq} coordinates: set it with a pose",
-                               item.joint.span)
+            raise CompileError(
+                f"joint {item.joint.text!r} has {j.nq} coordinates: only a joint with one takes a value",
+                item.joint.span,
+                "give values to revolute and prismatic joints",
+            )
         return list(range(j.idx_q, j.idx_q + j.nq))
 
-    def _named(self, q: np.ndarray, item: st.RobotConfig) -> list[int]:
-        name = item.robot.text
-        loaded = self.cat.loaded.get(name)
+    def _robot(self, name: st.Name):
+        """The loaded affordance of the robot `name`."""
+        loaded = self.cat.loaded.get(name.text)
         if loaded is None or not isinstance(loaded.affordance, Robot):
             robots = [n for n, v in self.cat.loaded.items() if isinstance(v.affordance, Robot)]
-            raise CompileError(f"unknown robot {name!r}", item.robot.span, names_hint("robot", name, robots))
+            message = (
+                f"unknown robot {name.text!r}"
+                if loaded is None
+                else f"{name.text!r} is an {loaded.affordance.kind}, not a robot"
+            )
+            raise CompileError(message, name.span, names_hint("robot", name.text, robots))
+        return loaded
+
+    def _named(self, q: np.ndarray, item: st.RobotConfig) -> list[int]:
+        name, loaded = item.robot.text, self._robot(item.robot)
         own = pin.buildModelFromUrdf(str(loaded.urdf))
         if loaded.srdf is not None:
             pin.loadReferenceConfigurations(own, str(loaded.srdf), False)
-        configs = list(own.referenceConfigurations.keys())
+        configs = [entry.key() for entry in own.referenceConfigurations]  # a StdMap: no .keys()
         if item.config.text not in configs:
-            raise CompileError(f"robot {name!r} has no configuration {item.config.text!r}", item.config.span,
-                               names_hint("configuration", item.config.text, configs) if configs
-                               else "its SRDF defines no <group_state>; give joint values instead")
+            raise CompileError(
+                f"robot {name!r} has no configuration {item.config.text!r}",
+                item.config.span,
+                names_hint("configuration", item.config.text, configs)
+                if configs
+                else "its SRDF defines no <group_state>; give joint values instead",
+            )
         ref = own.referenceConfigurations[item.config.text]
         touched = []
         for jid in range(1, own.njoints):
@@ -75,18 +116,31 @@ class ConfigurationBuilder:
     # -- objects on surfaces -------------------------------------------------------------------------------
     def _object_root(self, name: st.Name):
         obj = next((o for o in self.objects if o.name == name.text), None)
-        if obj is None or obj.articulated:
-            movable = [o.name for o in self.objects if not o.articulated]
-            raise CompileError(f"{name.text!r} is not a free-flying object", name.span,
-                               names_hint("object", name.text, movable))
-        return obj, self.model.joints[self.scene.joint_id(f"{obj.name}/root_joint")]
+        if obj is not None and not obj.articulated:
+            return obj, self.model.joints[self.scene.joint_id(f"{obj.name}/root_joint")]
+        free = [o.name for o in self.objects if not o.articulated]
+        movable = names_hint("free-flying object", name.text, free)
+        if name.text not in self.cat.loaded:
+            raise CompileError(f"unknown object {name.text!r}", name.span, movable)
+        if obj is not None and obj.joints:
+            example = obj.joints[0].replace("/", ".", 1)
+            raise CompileError(
+                f"{name.text!r} is articulated (fixed to the world): it does not rest on a surface",
+                name.span,
+                f"set its joints instead, e.g. `{example} = 0`" + (f"; {movable}" if free else ""),
+            )
+        raise CompileError(f"{name.text!r} is not a free-flying object", name.span, movable)
 
     def _place(self, q: np.ndarray, item: st.OnSurface, expected=None) -> None:
         obj, root = self._object_root(item.object)
         if item.surface.text != obj.rests_on.name:
-            raise CompileError(f"{obj.name!r} rests on {obj.rests_on.name!r} in the scene; moving it to another "
-                               "surface is not supported yet", item.surface.span,
-                               f"use {obj.rests_on.name} here")
+            raise CompileError(
+                f"{obj.name!r} rests on {obj.rests_on.name!r} in the scene; moving it to another "
+                "surface is not supported yet",
+                item.surface.span,
+                f"use {obj.rests_on.name} here",
+            )
+        self._check_inside(obj.rests_on, item)
         pin.framesForwardKinematics(self.model, self.data, q)
         surface = self.data.oMf[self.scene.frame_id(obj.rests_on.frame)]
         yaw = item.yaw.value if item.yaw else 0.0
@@ -94,6 +148,19 @@ class ConfigurationBuilder:
         contact = self.model.frames[self.scene.frame_id(obj.contact.frame)].placement  # in the root joint
         root_pose = surface * target * _FLIP * contact.inverse()
         q[root.idx_q : root.idx_q + 7] = pin.SE3ToXYZQUAT(root_pose)
+
+    def _check_inside(self, surface, item: st.OnSurface) -> None:
+        """(x, y) lies in the surface's convex polygon (its frame's xy plane)."""
+        if _inside(surface.polygon, item.x.value, item.y.value):
+            return
+        xs, ys = [v[0] for v in surface.polygon], [v[1] for v in surface.polygon]
+        raise CompileError(
+            f"({_written(self.task.text, item.x.span)}, {_written(self.task.text, item.y.span)}) "
+            f"is outside {surface.name}",
+            _tuple_span(self.task.text, item.x.span, item.y.span),
+            f"{surface.name} spans x from {min(xs):.3g} to {max(xs):.3g} m and y from {min(ys):.3g} "
+            f"to {max(ys):.3g} m, measured from its centre",
+        )
 
     def _bound_objects(self, q: np.ndarray) -> None:
         pin.framesForwardKinematics(self.model, self.data, q)
@@ -121,6 +188,13 @@ class ConfigurationBuilder:
         return touched
 
     def start(self) -> np.ndarray:
+        for item in self.task.scene:
+            if isinstance(item, st.RobotConfig) and item.config is None:
+                raise CompileError(
+                    f"`{item.robot.text} free` belongs in the goal",
+                    item.span,
+                    f"the scene gives the start: joint values or `{item.robot.text} config <name>`",
+                )
         q = pin.neutral(self.model)
         self._apply(q, self.task.scene)
         self._bound_objects(q)
@@ -135,9 +209,14 @@ class ConfigurationBuilder:
         for item in self.task.goal:
             if isinstance(item, st.OnSurface):
                 self._place(template, item)
+            elif isinstance(item, st.RobotConfig) and item.config is None:
+                self._robot(item.robot)
             elif isinstance(item, st.Placed):
-                raise CompileError("a goal places objects on surfaces (`<object> on <surface> at (x, y)`)",
-                                   item.span, "or sets joint values (`door.hinge = 70 deg`)")
+                raise CompileError(
+                    "a goal places objects on surfaces (`<object> on <surface> at (x, y)`)",
+                    item.span,
+                    "or sets joint values (`door.hinge = 70 deg`)",
+                )
         free = np.zeros(self.model.nq, dtype=bool)
         for spec in self.scene.specs:
             if spec.kind != "robot":
@@ -147,3 +226,38 @@ class ConfigurationBuilder:
                     for k in range(iq, iq + nq):
                         free[k] = k not in touched
         return template, free
+
+
+def _written(text: str, span: Span) -> str:
+    """The source text of a one-line `span` (a number as written: `400 deg`)."""
+    line = text.splitlines()[span.line - 1]
+    return (
+        line[span.column - 1 : span.end_column - 1] if span.end_line == span.line else line[span.column - 1 :]
+    )
+
+
+def _tuple_span(text: str, first: Span, last: Span) -> Span:
+    """From the `(` before `first` to the `)` after `last` when both are on its line."""
+    if last.line != first.line or last.end_column is None:
+        return first
+    line = text.splitlines()[first.line - 1]
+    start = line.rfind("(", 0, first.column - 1) + 1 or first.column  # 1-based column of `(`
+    close = line.find(")", last.end_column - 1)
+    return Span(first.path, first.line, start, first.line, close + 2 if close >= 0 else last.end_column)
+
+
+def _limits(joint, lo: float, hi: float) -> str:
+    """`lo` to `hi` with units: metres for a prismatic joint, degrees and radians for a revolute one."""
+    kind = joint.shortname()
+    if "Prismatic" in kind or kind in ("JointModelPX", "JointModelPY", "JointModelPZ"):
+        return f"{lo:.4g} to {hi:.4g} m"
+    return f"{np.degrees(lo):.4g} to {np.degrees(hi):.4g} deg ({lo:.4g} to {hi:.4g} rad)"
+
+
+def _inside(polygon, x: float, y: float, tol: float = 1e-9) -> bool:
+    """(x, y) in the convex `polygon` (either orientation), its edges included."""
+    crosses = [
+        (bx - ax) * (y - ay) - (by - ay) * (x - ax)
+        for (ax, ay), (bx, by) in zip(polygon, polygon[1:] + polygon[:1], strict=True)
+    ]
+    return all(c >= -tol for c in crosses) or all(c <= tol for c in crosses)

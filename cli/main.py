@@ -8,7 +8,9 @@ from pathlib import Path
 
 from leafwise.compiler.errors import CompileError, LeafwiseError, names_hint
 
-SUBCOMMANDS = ("run", "check", "graph", "verify")
+from .sweep import add_parser as add_sweep_parser
+
+SUBCOMMANDS = ("run", "check", "graph", "verify", "sweep")
 EXIT_SOLVED, EXIT_UNSOLVED, EXIT_USAGE = 0, 1, 2
 
 
@@ -57,6 +59,7 @@ def _parser() -> _Parser:
     verify = sub.add_parser("verify", help="re-check a plan file from the file alone")
     verify.add_argument("plan")
     verify.add_argument("--quiet", action="store_true")
+    add_sweep_parser(sub)
     return p
 
 
@@ -66,7 +69,7 @@ def _args(argv: list[str]) -> argparse.Namespace:
     args = _parser().parse_args(argv)
     if args.command is None:
         raise CompileError("nothing to do", None, "usage: plan SPEC.task [--seed N] [--out PLAN] "
-                           "[--rrd REC] [--time-limit S] [--quiet]; or plan check|graph|verify ...")
+                           "[--rrd REC] [--time-limit S] [--quiet]; or plan check|graph|verify|sweep ...")
     return args
 
 
@@ -74,6 +77,10 @@ def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     try:
         args = _args(argv)
+        if args.command == "sweep":
+            from .sweep import sweep
+
+            return sweep(args)
         from . import commands
 
         return getattr(commands, args.command)(args)

@@ -1,0 +1,258 @@
+"""`plan sweep SPEC.task`: the thesis' experiment (§7.3), plans over a grid of P(H→NH) × P(NH→H) × seeds."""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from leafwise.compiler.errors import CompileError
+
+from .sweep_grid import ADAPTIVE, DEFAULT_VALUES, RunsFile, grid, label, row_key, run_task, summarize
+
+EXIT_DONE, EXIT_RUN_ERRORS = 0, 1
+
+
+def add_parser(sub) -> None:
+    """The `sweep` subcommand's arguments, on the subparsers `sub` of `plan`."""
+    p = sub.add_parser("sweep", help="plan over a grid of transition probabilities × seeds (thesis §7.3)",
+                       allow_abbrev=False)  # `--seed 3` is a mistake, not `--seeds 3`
+    p.add_argument("spec", help="the .task file")
+    p.add_argument("--values", default=",".join(f"{v:g}" for v in DEFAULT_VALUES),
+                   help="the values of P(H→NH) and of P(NH→H), comma-separated, in (0, 1) "
+                   "(default: %(default)s)")
+    p.add_argument("--seeds", type=int, default=20, help="runs per grid point, seeds 1..N (default: 20)")
+    p.add_argument("--time-limit", type=float, default=60.0, metavar="SECONDS",
+                   help="planning time limit of each run (default: 60)")
+    p.add_argument("--adaptive", action="store_true",
+                   help="add a series in adaptive mode, the spec's probabilities as priors")
+    p.add_argument("--out", metavar="DIR", help="where runs.csv, report.md and the plots go "
+                   "(default: ./<spec>.sweep/); a sweep interrupted there resumes")
+    p.add_argument("--jobs", type=int, help="local worker processes (default: the number of CPUs)")
+    p.add_argument("--cluster", metavar="tcp://HOST:PORT", help="run on this Dask scheduler instead")
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+
+
+@dataclass(frozen=True)
+class SweepConfig:
+    spec: Path
+    values: tuple[float, ...]
+    seeds: int
+    time_limit: float  # [s]
+    adaptive: bool
+    out: Path
+    jobs: int
+    cluster: str | None
+
+    def tasks(self):
+        return grid(str(self.spec.resolve()), self.values, self.seeds, self.time_limit, self.adaptive)
+
+
+def config(args) -> SweepConfig:
+    """The sweep asked for by `args`; a bad flag raises a CompileError with a hint."""
+    from .main import _spec_path
+
+    spec = _spec_path(args.spec)
+    if args.seeds < 1:
+        raise CompileError(f"--seeds must be at least 1, not {args.seeds}", None, "e.g. --seeds 20")
+    if not args.time_limit > 0:
+        raise CompileError(f"--time-limit must be positive, not {args.time_limit:g}", None,
+                           "e.g. --time-limit 60")
+    jobs = (os.cpu_count() or 1) if args.jobs is None else args.jobs
+    if jobs < 1:
+        raise CompileError(f"--jobs must be at least 1, not {jobs}", None, "e.g. --jobs 4")
+    if args.cluster is not None and "://" not in args.cluster:
+        raise CompileError(f"--cluster wants a scheduler address, not {args.cluster!r}", None,
+                           "e.g. --cluster tcp://127.0.0.1:8786")
+    out = Path(args.out) if args.out else Path.cwd() / f"{spec.stem}.sweep"
+    return SweepConfig(spec, _values(args.values), args.seeds, args.time_limit, args.adaptive, out, jobs,
+                       args.cluster)
+
+
+def _values(text: str) -> tuple[float, ...]:
+    hint = "e.g. --values 0.125,0.25,0.5,0.75,0.875"
+    try:
+        values = tuple(float(v) for v in text.split(",") if v.strip())
+    except ValueError as err:
+        raise CompileError(f"--values wants numbers separated by commas, not {text!r}", None, hint) from err
+    bad = [v for v in values if not 0.0 < v < 1.0]
+    if not values or bad:
+        raise CompileError(f"--values must lie strictly between 0 and 1, not {text!r}", None, hint)
+    return tuple(dict.fromkeys(values))
+
+
+def sweep(args) -> int:
+    """`plan sweep`: run what runs.csv lacks, then write and print the report and the plots."""
+    from leafwise.compiler.compile import compile_task
+
+    cfg = config(args)
+    compile_task(str(cfg.spec))  # a mistake in the spec is reported once, here, not in every run
+    runs = RunsFile(cfg.out / "runs.csv")
+    tasks = cfg.tasks()
+    _check_resumable(runs.read(), cfg)
+    progress = Progress(len(tasks), enabled=sys.stderr.isatty() and not args.quiet)
+    try:
+        execute(tasks, runs, backend(cfg), progress=progress)
+    except KeyboardInterrupt:
+        print(f"\ninterrupted: the runs done are in {runs.path}; the same command resumes", file=sys.stderr)
+        return 130
+    keys = {t.key for t in tasks}
+    rows = [r for r in runs.read() if row_key(r) in keys]
+    write_outputs(cfg, summarize(rows), say=(lambda _: None) if args.quiet else print)
+    return EXIT_RUN_ERRORS if any(r["error"] for r in rows) else EXIT_DONE
+
+
+def backend(cfg: SweepConfig):
+    from .sweep_backends import DaskBackend, LocalBackend
+
+    return DaskBackend(cfg.cluster) if cfg.cluster else LocalBackend(cfg.jobs)
+
+
+def execute(tasks, runs: RunsFile, backend, runner=run_task, progress=None) -> int:
+    """Run the tasks runs.csv does not hold yet, appending each row as it comes; how many were started."""
+    done = {row_key(r) for r in runs.read()}
+    todo = [t for t in tasks if t.key not in done]
+    progress = progress or Progress(len(tasks), enabled=False)
+    progress.start(len(tasks) - len(todo))
+    runs.open()
+    try:
+        for _, row in backend.run(runner, todo):
+            runs.append(row)
+            progress.update(row)
+    finally:
+        runs.close()
+        progress.close()
+    return len(todo)
+
+
+def _check_resumable(rows: list[dict], cfg: SweepConfig) -> None:
+    """runs.csv in --out must be of the same spec and time limit: else its runs are another experiment."""
+    hint = f"resume with the same spec and --time-limit, or give another --out than {cfg.out}"
+    for r in rows:
+        if Path(r["spec"]).name != cfg.spec.name:
+            raise CompileError(f"{cfg.out / 'runs.csv'} holds runs of {r['spec']}, not {cfg.spec}", None,
+                               hint)
+        if not math.isclose(float(r["time_limit_s"]), cfg.time_limit):
+            raise CompileError(f"{cfg.out / 'runs.csv'} holds runs with --time-limit {r['time_limit_s']}, "
+                               f"not {cfg.time_limit:g}", None, hint)
+
+
+class Progress:
+    """One line on a terminal: runs done / total, timeouts and errors so far, time left; silent otherwise."""
+
+    def __init__(self, total: int, enabled: bool, stream=None, period: float = 0.5):
+        self.total, self.enabled, self.period = total, enabled, period
+        self.stream = stream or sys.stderr
+        self.done = self.before = self.timeouts = self.errors = 0
+        self._t0 = self._last = 0.0
+
+    def start(self, already_done: int) -> None:
+        self.done = self.before = already_done
+        self._t0 = time.perf_counter()
+        if self.enabled and already_done:
+            self.stream.write(f"resuming: {already_done} of {self.total} runs already done\n")
+        self._show(force=True)
+
+    def update(self, row: dict) -> None:
+        self.done += 1
+        self.errors += bool(row["error"])
+        self.timeouts += not row["error"] and row["solved"] != "true"
+        self._show(force=self.done == self.total)
+
+    def close(self) -> None:
+        if self.enabled:
+            self.stream.write("\n")
+            self.stream.flush()
+
+    def _show(self, force: bool = False) -> None:
+        now = time.perf_counter()
+        if not self.enabled or (not force and now - self._last < self.period):
+            return
+        self._last = now
+        ran = self.done - self.before
+        eta = (now - self._t0) / ran * (self.total - self.done) if ran else math.nan
+        errors = f"  {self.errors} errors" if self.errors else ""
+        self.stream.write(f"\r  sweep: {self.done}/{self.total} runs  {self.timeouts} timeouts{errors}  "
+                          f"ETA {_duration(eta)}   ")
+        self.stream.flush()
+
+
+def _duration(seconds: float) -> str:
+    if math.isnan(seconds):
+        return "?"
+    minutes, s = divmod(int(round(seconds)), 60)
+    hours, m = divmod(minutes, 60)
+    return f"{hours} h {m:02d} min" if hours else f"{m} min {s:02d} s" if m else f"{s} s"
+
+
+
+# -- the report ----------------------------------------------------------------------------------------------
+def write_outputs(cfg: SweepConfig, cells: dict, say) -> None:
+    """DIR/report.md and the plots (when matplotlib is there); the report printed through `say`."""
+    from leafwise.runtime.atomic import write_text_atomic
+
+    text = report_text(cfg, cells)
+    write_text_atomic(cfg.out / "report.md", text)
+    say(text.rstrip())
+    try:
+        from .sweep_plots import write_plots
+    except ImportError:
+        say("no plots: matplotlib is not installed (pip install 'leafwise[sweep]')")
+        return
+    written = write_plots(cells, cfg.values, cfg.out, f"{cfg.spec.name}, {cfg.seeds} seeds, "
+                          f"time limit {cfg.time_limit:g} s")
+    say("plots: " + ", ".join(str(p) for p in written))
+
+
+def report_text(cfg: SweepConfig, cells: dict) -> str:
+    n = len(cfg.values)
+    series = ", and an adaptive series (the spec's probabilities as priors)" if cfg.adaptive else ""
+    lines = [f"# Sweep of {cfg.spec.name}", "",
+             f"{n} × {n} grid of P(H→NH) × P(NH→H), seeds 1..{cfg.seeds}, "
+             f"time limit {cfg.time_limit:g} s{series}.",
+             "A timeout is a run that found no plan within the time limit. Times to solve are over solved",
+             "runs; nodes (N_T), e_distri = Var(n_i / N_T) and e_foliation = N_f / N_T are means over runs",
+             "without error.", "",
+             "| P(H→NH) | P(NH→H) | runs | timeouts | errors | mean time [s] | median time [s] | mean nodes "
+             "| mean e_distri | mean e_foliation |", "|" + "---|" * 10]
+    keys = [(label(a), label(b)) for a in cfg.values for b in cfg.values]
+    keys += [(ADAPTIVE, ADAPTIVE)] * cfg.adaptive
+    lines += [_table_row(cells[k]) for k in keys if k in cells]
+    return "\n".join(lines + [""] + _verdict(cells)) + "\n"
+
+
+def _table_row(c) -> str:
+    return (f"| {c.p_h_nh} | {c.p_nh_h} | {c.runs} | {c.timeout_rate:.0%} | {c.errors} | {c.mean_time:.2f} | "
+            f"{c.median_time:.2f} | {c.mean_nodes:.0f} | {c.mean_e_distri:.4f} | {c.mean_e_foliation:.4f} |")
+
+
+def _rank(c) -> tuple[float, float]:
+    """Fewest timeouts first, then the lowest median time to solve; a point without data ranks last."""
+    inf = math.inf
+    return (inf if math.isnan(c.timeout_rate) else c.timeout_rate,
+            inf if math.isnan(c.median_time) else c.median_time)
+
+
+def _verdict(cells: dict) -> list[str]:
+    fixed = sorted((c for k, c in cells.items() if k != (ADAPTIVE, ADAPTIVE)), key=_rank)
+    if not fixed:
+        return ["No run finished yet."]
+    best, worst = fixed[0], fixed[-1]
+    lines = [f"Best: P(H→NH) = {best.p_h_nh}, P(NH→H) = {best.p_nh_h}: {best.timeout_rate:.0%} timeouts, "
+             f"median time to solve {best.median_time:.2f} s.",
+             f"Worst: P(H→NH) = {worst.p_h_nh}, P(NH→H) = {worst.p_nh_h}: {worst.timeout_rate:.0%} timeouts, "
+             f"median {worst.median_time:.2f} s {_versus(worst, best)}."]
+    adaptive = cells.get((ADAPTIVE, ADAPTIVE))
+    if adaptive is not None:
+        lines.append(f"Adaptive: {adaptive.timeout_rate:.0%} timeouts, median {adaptive.median_time:.2f} s "
+                     f"{_versus(adaptive, best)}.")
+    return lines
+
+
+def _versus(other, best) -> str:
+    ratio = other.median_time / best.median_time if best.median_time > 0 else math.nan
+    points = 100 * (other.timeout_rate - best.timeout_rate)
+    return f"({ratio:.2f}× the best's median, timeout rate {points:+.0f} points vs the best's)"

@@ -1,0 +1,176 @@
+"""`plan sweep`: every run of the grid in runs.csv, resuming, errors and dead workers recorded, the report and
+the plots, through the local process pool and a real Dask scheduler on loopback."""
+
+from __future__ import annotations
+
+import csv
+import functools
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+from leafwise.cli.main import main
+from leafwise.cli.sweep import execute
+from leafwise.cli.sweep_backends import LocalBackend
+from leafwise.cli.sweep_grid import WORKER_DIED, RunsFile, RunTask, grid, run_task
+
+SPECS = Path(__file__).resolve().parents[1] / "specs"
+PICK_PLACE = SPECS / "ur5_pick_place.task"
+TINY = ["--values", "0.25,0.75", "--seeds", "2", "--time-limit", "5", "--quiet"]
+PLOTS = ("timeouts.png", "nodes.png", "e_distri.png", "e_foliation.png", "time.png")
+
+
+def rows_of(out: Path) -> list[dict]:
+    with open(out / "runs.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def keys_of(rows: list[dict]) -> list[tuple]:
+    return sorted((r["p_h_nh"], r["p_nh_h"], int(r["seed"])) for r in rows)
+
+
+def tiny_tasks(seeds: int = 2) -> list[RunTask]:
+    return grid(str(PICK_PLACE), (0.25, 0.75), seeds, 5.0, adaptive=False)
+
+
+# -- runners the workers call (module level: a worker process imports them by name) --------------------------
+def counting_runner(log: str, task: RunTask) -> dict:
+    with open(log, "a") as f:
+        f.write(f"{task.key}\n")
+    return run_task(task)
+
+
+def raising_runner(bad_seed: int, task: RunTask) -> dict:
+    if task.seed == bad_seed and task.p_h_nh == task.p_nh_h == 0.25:
+        raise ValueError("boom in the worker")
+    return run_task(task)
+
+
+def dying_runner(marker_dir: str, always: bool, task: RunTask) -> dict:
+    """Kills its worker process at the run (0.25, 0.25, seed 1): the first time only, or every time."""
+    if task.key == ("0.25", "0.25", 1):
+        marker = Path(marker_dir) / "died-once"
+        if always or not marker.exists():
+            marker.touch()
+            os._exit(17)
+    return run_task(task)
+
+
+# -- the local pool ------------------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def tiny_sweep(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("sweep") / "pick.sweep"
+    assert main(["sweep", str(PICK_PLACE), *TINY, "--out", str(out), "--jobs", "2"]) == 0
+    return out
+
+
+def test_tiny_grid_writes_every_run_once_the_report_and_the_plots(tiny_sweep):
+    rows = rows_of(tiny_sweep)
+    expected = sorted((a, b, s) for a in ("0.25", "0.75") for b in ("0.25", "0.75") for s in (1, 2))
+    assert keys_of(rows) == expected
+    assert all(r["solved"] == "true" and not r["error"] and int(r["nodes"]) > 0 for r in rows)
+    assert (tiny_sweep / "runs.csv").read_text().count("spec,p_h_nh") == 1
+    report = (tiny_sweep / "report.md").read_text()
+    assert "| 0.75 | 0.25 | 2 | 0% |" in report and "Best: P(H→NH) = " in report
+    for name in PLOTS:
+        assert (tiny_sweep / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name
+    assert not [p for p in tiny_sweep.iterdir() if p.suffix == ".tmp"]
+
+
+def test_resume_runs_only_the_missing_runs(tiny_sweep, tmp_path):
+    out = tmp_path / "resumed"
+    shutil.copytree(tiny_sweep, out)
+    lines = (out / "runs.csv").read_text().splitlines(keepends=True)
+    assert len(lines) == 9
+    kept = lines[:1] + lines[3:8] + [lines[8][:20]]  # two rows deleted, the last one cut mid-write
+    (out / "runs.csv").write_text("".join(kept))
+    log = tmp_path / "submitted.log"
+    started = execute(tiny_tasks(), RunsFile(out / "runs.csv"), LocalBackend(2),
+                      functools.partial(counting_runner, str(log)))
+    assert started == 3 and len(log.read_text().splitlines()) == 3
+    assert keys_of(rows_of(out)) == keys_of(rows_of(tiny_sweep))
+
+
+def test_task_raising_in_the_worker_is_recorded_with_its_error(tmp_path):
+    runs = RunsFile(tmp_path / "runs.csv")
+    execute(tiny_tasks(1), runs, LocalBackend(2), functools.partial(raising_runner, 1))
+    rows = {(r["p_h_nh"], r["p_nh_h"]): r for r in rows_of(tmp_path)}
+    assert len(rows) == 4
+    assert rows["0.25", "0.25"]["solved"] == "false"
+    assert rows["0.25", "0.25"]["error"] == "ValueError: boom in the worker"
+    assert all(r["solved"] == "true" for k, r in rows.items() if k != ("0.25", "0.25"))
+
+
+def test_run_of_a_spec_that_fails_to_compile_records_the_compile_error(tmp_path):
+    row = run_task(RunTask(str(tmp_path / "missing.task"), 0.5, 0.5, 1, 1.0))
+    assert row["solved"] == "false" and "missing.task" in row["error"]
+    assert "\n" not in row["error"]
+
+
+@pytest.mark.parametrize("always", [False, True], ids=["dies_once_then_solved", "dies_twice_recorded"])
+def test_worker_killed_mid_run_is_retried_once_then_recorded(tmp_path, always):
+    runs = RunsFile(tmp_path / "runs.csv")
+    execute(tiny_tasks(2), runs, LocalBackend(2), functools.partial(dying_runner, str(tmp_path), always))
+    rows = {(r["p_h_nh"], r["p_nh_h"], int(r["seed"])): r for r in rows_of(tmp_path)}
+    assert len(rows) == 8 and (tmp_path / "died-once").exists()
+    victim = rows["0.25", "0.25", 1]
+    assert (victim["solved"], victim["error"]) == (("false", WORKER_DIED) if always else ("true", ""))
+    assert all(r["solved"] == "true" for k, r in rows.items() if k != ("0.25", "0.25", 1))
+
+
+# -- flags ---------------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("flags, message", [
+    (["--values", "0,0.5"], "--values must lie strictly between 0 and 1"),
+    (["--values", "0.5,x"], "--values wants numbers"),
+    (["--seeds", "0"], "--seeds must be at least 1"),
+    (["--time-limit", "-1"], "--time-limit must be positive"),
+    (["--jobs", "0"], "--jobs must be at least 1"),
+    (["--cluster", "localhost"], "--cluster wants a scheduler address"),
+    (["--seed", "3"], "unknown flag '--seed'"),
+])
+def test_bad_flag_is_a_usage_error_with_a_hint(capsys, tmp_path, flags, message):
+    assert main(["sweep", str(PICK_PLACE), "--out", str(tmp_path), *flags]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "hint:" in err and "Traceback" not in err
+
+
+def test_resuming_with_another_time_limit_is_refused(capsys, tiny_sweep):
+    assert main(["sweep", str(PICK_PLACE), *TINY[:-3], "--time-limit", "7", "--out", str(tiny_sweep)]) == 2
+    assert "holds runs with --time-limit 5" in capsys.readouterr().err
+
+
+# -- a real Dask scheduler and worker on loopback -----------------------------------------------------------
+@pytest.fixture(scope="module")
+def dask_scheduler():
+    """tcp://127.0.0.1:PORT of a scheduler with one worker process; a task that kills 2 workers errs."""
+    dask = pytest.importorskip("dask")
+    distributed = pytest.importorskip("distributed")
+    with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
+        cluster = distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                           host="127.0.0.1", dashboard_address=None)
+    with cluster:
+        yield cluster.scheduler_address
+
+
+def test_tiny_grid_runs_on_a_dask_scheduler(dask_scheduler, tmp_path):
+    assert dask_scheduler.startswith("tcp://127.0.0.1:")
+    out = tmp_path / "dask.sweep"
+    flags = ["--values", "0.25,0.75", "--seeds", "1", "--time-limit", "5", "--quiet"]
+    assert main(["sweep", str(PICK_PLACE), *flags, "--out", str(out), "--cluster", dask_scheduler]) == 0
+    rows = rows_of(out)
+    assert len(rows) == 4 and all(r["solved"] == "true" for r in rows)
+    assert (out / "timeouts.png").is_file()
+
+
+@pytest.mark.parametrize("always", [False, True], ids=["dies_once_then_solved", "dies_twice_recorded"])
+def test_dask_worker_killed_mid_run_is_retried_then_recorded_never_lost(dask_scheduler, tmp_path, always):
+    from leafwise.cli.sweep_backends import DaskBackend
+
+    runs = RunsFile(tmp_path / "runs.csv")
+    execute(tiny_tasks(1), runs, DaskBackend(dask_scheduler),
+            functools.partial(dying_runner, str(tmp_path), always))
+    rows = {(r["p_h_nh"], r["p_nh_h"], int(r["seed"])): r for r in rows_of(tmp_path)}
+    assert len(rows) == 4 and (tmp_path / "died-once").exists()
+    victim = rows["0.25", "0.25", 1]
+    assert (victim["solved"], victim["error"]) == (("false", WORKER_DIED) if always else ("true", ""))

@@ -11,7 +11,7 @@ from leafwise.runtime.problem import Goal, PlannerSettings, Problem
 
 from . import syntax as st
 from .errors import CompileError
-from .graph_builder import build_graph
+from .graph_builder import build_graph, state_name
 from .parser import parse_file
 from .resolve import resolve
 from .resolved import ResolvedTask
@@ -70,21 +70,28 @@ def _moved_geometries(resolved: ResolvedTask) -> frozenset[str]:
     return frozenset(moved)
 
 
+def rest_state_name(resolved: ResolvedTask, rests: dict[str, str]) -> str:
+    """The state where nothing is held and each free-flying object rests where `rests` says."""
+    several = frozenset(o.name for o in resolved.graph.objects if len(o.surfaces) > 1)
+    return state_name((), tuple(sorted(rests.items())), several)
+
+
 def compile_task(path: str) -> CompiledTask:
     """Compile the `.task` file at `path`; every mistake in it or its files raises a CompileError."""
     task = parse_file(path)
     resolved = resolve(task)
-    graph = build_graph(resolved.graph, resolved.scene)
-    free_state = next(s for s in graph.main_states() if not s.grasps)
+    graph = build_graph(resolved.graph, resolved.scene, resolved.global_constraints)
+    start_state = graph.by_name[rest_state_name(resolved, resolved.start_rests)]
+    goal_state = graph.by_name[rest_state_name(resolved, resolved.goal_rests)]
     weights = np.ones(resolved.scene.model.nq)
     problem = Problem(
         resolved.scene,
         graph,
         resolved.q_start,
-        free_state,
-        Goal(free_state, resolved.goal_template, resolved.goal_free),
+        start_state,
+        Goal(goal_state, resolved.goal_template, resolved.goal_free),
         weights,
     )
-    _check_free(task, problem, resolved.q_start, free_state, "scene")
-    _check_free(task, problem, resolved.goal_template, free_state, "goal", _moved_geometries(resolved))
+    _check_free(task, problem, resolved.q_start, start_state, "scene")
+    _check_free(task, problem, resolved.goal_template, goal_state, "goal", _moved_geometries(resolved))
     return CompiledTask(task, resolved, graph, problem)

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from itertools import chain
+from dataclasses import dataclass
+from itertools import chain, product
 
 from leafwise.runtime.graph import ConstraintGraph, Edge, Grasp, State, Transition
 from leafwise.runtime.scene import Scene
@@ -12,6 +13,14 @@ from .projectors import ProjectorFactory
 from .resolved import GraphSpec, HandleInfo
 
 Assignment = tuple[tuple[str, str], ...]  # (gripper, handle) pairs in gripper order
+
+
+@dataclass(frozen=True)
+class Mode:
+    """A main state's discrete content: who holds what, and which surface each resting object is on."""
+
+    grasps: Assignment
+    rests: tuple[tuple[str, str], ...]  # (free-flying object, surface) for the objects not held
 
 
 def enumerate_assignments(spec: GraphSpec) -> list[Assignment]:
@@ -34,8 +43,22 @@ def enumerate_assignments(spec: GraphSpec) -> list[Assignment]:
     return sorted(out, key=lambda a: -len(a))
 
 
-def state_name(a: Assignment) -> str:
-    return ", ".join(f"{g} grasps {h}" for g, h in a) if a else "free"
+def enumerate_modes(spec: GraphSpec) -> list[Mode]:
+    """Each assignment times every choice of surface for the free-flying objects it leaves resting."""
+    handle_object = {h.name: h.object for h in spec.handles}
+    modes = []
+    for a in enumerate_assignments(spec):
+        held = {handle_object[h] for _, h in a}
+        resting = [o for o in spec.objects if not o.articulated and o.name not in held]
+        for choice in product(*[[(o.name, s.name) for s in o.surfaces] for o in resting]):
+            modes.append(Mode(a, tuple(choice)))
+    return modes
+
+
+def state_name(a: Assignment, rests=(), several=frozenset()) -> str:
+    """`free`, `ur5.gripper grasps box.top`, and `box on drawer.inside` for objects with several surfaces."""
+    parts = [f"{g} grasps {h}" for g, h in a] + [f"{o} on {s}" for o, s in rests if o in several]
+    return ", ".join(parts) if parts else "free"
 
 
 class GraphBuilder:
@@ -47,86 +70,84 @@ class GraphBuilder:
         self.factory = ProjectorFactory(scene, spec)
         self.global_constraints = tuple(global_constraints)
         self.handles: dict[str, HandleInfo] = {h.name: h for h in spec.handles}
-        self.states: dict[Assignment, State] = {}
+        self.several = frozenset(o.name for o in spec.objects if len(o.surfaces) > 1)
+        self.states: dict[Mode, State] = {}
         self.waypoints: list[State] = []
         self.edges: list[Edge] = []
         self.transitions: dict[str, list[tuple[list[Edge], str, str]]] = {}
 
     # -- states --------------------------------------------------------------------------------------------
-    def held_objects(self, a: Assignment) -> set[str]:
-        return {self.handles[h].object for _, h in a}
+    def held_objects(self, m: Mode) -> set[str]:
+        return {self.handles[h].object for _, h in m.grasps}
 
-    def fixed(self, a: Assignment) -> tuple:
-        held = self.held_objects(a)
-        grasps = [self.factory.grasp(g, h) for g, h in a]
-        rests = [self.factory.placement(o.name) for o in self.spec.objects
-                 if o.name not in held and not o.articulated]
+    def fixed(self, m: Mode) -> tuple:
+        grasps = [self.factory.grasp(g, h) for g, h in m.grasps]
+        rests = [self.factory.placement(o, s) for o, s in m.rests]
         return self.global_constraints + tuple(grasps + rests)
 
-    def leaf(self, a: Assignment) -> tuple:
-        held = self.held_objects(a)
-        comps = [c for g, h in a if (c := self.factory.grasp_complement(g, h)) is not None]
+    def leaf(self, m: Mode) -> tuple:
+        held = self.held_objects(m)
+        comps = [c for g, h in m.grasps if (c := self.factory.grasp_complement(g, h)) is not None]
+        comps += [self.factory.placement_complement(o, s) for o, s in m.rests]
         for o in self.spec.objects:
-            if o.name in held:
-                continue
-            comps += list(self.factory.locked_joints(o.name)) if o.articulated else [
-                self.factory.placement_complement(o.name)]
+            if o.articulated and o.name not in held:
+                comps += list(self.factory.locked_joints(o.name))
         return tuple(comps)
 
-    def contacts(self, a: Assignment) -> frozenset:
-        held = self.held_objects(a)
+    def contacts(self, m: Mode) -> frozenset:
         pairs = set()
-        for g, h in a:
+        for g, h in m.grasps:
             pairs |= self.factory.grasp_contacts(g, h)
-        for o in self.spec.objects:
-            if o.name not in held and o.rests_on is not None:
-                pairs |= self.factory.rest_contacts(o.name)
+        for o, s in m.rests:
+            pairs |= self.factory.rest_contacts(o, s)
         return frozenset(pairs)
 
-    def grasps(self, a: Assignment) -> tuple[Grasp, ...]:
-        return tuple(self.factory.grasp_record(g, h) for g, h in a)
-
-    def main_state(self, a: Assignment) -> State:
-        return State(state_name(a), self.fixed(a), self.leaf(a), self.grasps(a), priority=len(a),
-                     allowed_contacts=self.contacts(a))
+    def main_state(self, m: Mode) -> State:
+        grasps = tuple(self.factory.grasp_record(g, h) for g, h in m.grasps)
+        return State(state_name(m.grasps, m.rests, self.several), self.fixed(m), self.leaf(m), grasps,
+                     priority=len(m.grasps), allowed_contacts=self.contacts(m))
 
     # -- edges ---------------------------------------------------------------------------------------------
-    def path(self, a: Assignment) -> tuple:
-        return self.fixed(a) + self.leaf(a)
+    def path(self, m: Mode) -> tuple:
+        return self.fixed(m) + self.leaf(m)
 
-    def loop(self, a: Assignment) -> None:
-        s = self.states[a]
-        kind = "transfer" if a else "transit"
-        name = "transit" if not a else f"transfer | {s.name}"
-        e = Edge(name, kind, s, s, self.path(a), s.grasps, s.allowed_contacts, reverse=name)
+    def loop(self, m: Mode) -> None:
+        s = self.states[m]
+        kind = "transfer" if m.grasps else "transit"
+        name = "transit" if s.name == "free" else f"{kind} | {s.name}"
+        e = Edge(name, kind, s, s, self.path(m), s.grasps, s.allowed_contacts, reverse=name)
         self.edges.append(e)
         self.transitions.setdefault(s.name, []).append(([e], name, kind))
 
-    def grasp_pair(self, a: Assignment, g: str, h: str) -> None:
-        """The grasp chain from a to a + (g, h) and the release chain back, through waypoint states."""
+    def _after_grasp(self, m: Mode, g: str, h: str) -> Mode:
         order = [x.name for x in self.spec.grippers]
-        b = tuple(sorted(a + ((g, h),), key=lambda p: order.index(p[0])))
+        obj = self.handles[h].object
+        grasps = tuple(sorted(m.grasps + ((g, h),), key=lambda p: order.index(p[0])))
+        return Mode(grasps, tuple((o, s) for o, s in m.rests if o != obj))
+
+    def grasp_pair(self, a: Mode, g: str, h: str) -> None:
+        """The grasp chain from a to a + (g, h) and the release chain back, through waypoint states."""
+        b = self._after_grasp(a, g, h)
         sa, sb = self.states[a], self.states[b]
         obj = self.handles[h].object
-        rests = obj not in self.held_objects(a) and any(
-            o.name == obj and not o.articulated for o in self.spec.objects)
+        surface = next((s for o, s in a.rests if o == obj), None)  # None: held already, or articulated
         ca, cb, both = sa.allowed_contacts, sb.allowed_contacts, sa.allowed_contacts | sb.allowed_contacts
         pa, pb = self.path(a), self.path(b)
         pre = State(f"{g} pregrasps {h} | {sa.name}", self.fixed(a) + (self.factory.pregrasp(g, h),),
                     self.leaf(a), sa.grasps, -1, True, ca)
         # (target state, path constraints, allowed contacts, grasps kept, forward word, backward word)
-        if rests:
+        if surface is not None:
             inter = State(f"{g} grasps {h} at rest | {sa.name}", self.fixed(a) + (self.factory.grasp(g, h),),
                           self.leaf(a), sa.grasps, -1, True, both)
-            lifted = State(f"{g} lifts {h} | {sa.name}", self.fixed(b) + (self.factory.preplacement(obj),),
+            lifted = State(f"{g} lifts {h} | {sa.name}", self.fixed(b) + (self.factory.preplacement(obj, surface),),
                            self.leaf(b), sb.grasps, -1, True, both)
-            vertical = pb + (self.factory.placement_complement(obj),)  # the lift keeps x, y, yaw
+            vertical = pb + (self.factory.placement_complement(obj, surface),)  # the lift keeps x, y, yaw
             steps = [(pre, pa, ca, sa.grasps, "", "retreat"), (inter, pa, both, sa.grasps, "grasp", "open"),
                      (lifted, vertical, both, sb.grasps, "lift", "place"), (sb, pb, cb, sb.grasps, "hold", "")]
         else:
             steps = [(pre, pa, ca, sa.grasps, "", "retreat"), (sb, pa, both, sa.grasps, "grasp", "")]
         self.waypoints += [st for st, *_ in steps[:-1]]
-        suffix = f" | {sa.name}" if a else ""
+        suffix = f" | {sa.name}" if sa.name != "free" else ""
         grasp_name, release_name = f"{g} grasps {h}{suffix}", f"{g} releases {h}{suffix}"
         fwd = [f"{grasp_name} | {w}" if w else grasp_name for *_, w, _ in steps]
         back = [f"{release_name} | {w}" if w else release_name for *_, w in steps]
@@ -141,16 +162,16 @@ class GraphBuilder:
 
     # -- the graph -----------------------------------------------------------------------------------------
     def build(self) -> ConstraintGraph:
-        assignments = enumerate_assignments(self.spec)
-        for a in assignments:
-            self.states[a] = self.main_state(a)
-        for a in assignments:
-            self.loop(a)
-        for a in assignments:
+        modes = enumerate_modes(self.spec)
+        for m in modes:
+            self.states[m] = self.main_state(m)
+        for m in modes:
+            self.loop(m)
+        for m in modes:
             for g, h in self.spec.allowed:
-                if all(g != gg for gg, _ in a) and all(h != hh for _, hh in a):
-                    self.grasp_pair(a, g, h)
-        states = tuple(self.states[a] for a in assignments) + tuple(self.waypoints)
+                if all(g != gg for gg, _ in m.grasps) and all(h != hh for _, hh in m.grasps):
+                    self.grasp_pair(m, g, h)
+        states = tuple(self.states[m] for m in modes) + tuple(self.waypoints)
         return ConstraintGraph(states, tuple(self.edges), self.global_constraints, self._weighted())
 
     def _weighted(self) -> dict[str, tuple[Transition, ...]]:

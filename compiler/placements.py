@@ -99,7 +99,7 @@ def objects(task: st.TaskFile, cat, scene, scene_span) -> tuple[ObjectInfo, ...]
         geoms = tuple(g for g, owner in scene.geometry_owner.items() if owner == name)
         joints = tuple(j for j, *_ in scene.joints() if j.startswith(f"{name}/"))
         if not free_flying(cat.loaded, name):
-            out.append(ObjectInfo(name, True, joints, geoms, None, None))
+            out.append(ObjectInfo(name, True, joints, geoms, None, ()))
             continue
         if name not in rests:
             raise CompileError(
@@ -115,7 +115,12 @@ def objects(task: st.TaskFile, cat, scene, scene_span) -> tuple[ObjectInfo, ...]
                 item_on.span,
                 f"add a `contacts:` polygon to {item.path.name}",
             )
-        out.append(ObjectInfo(name, False, joints, geoms, contact, surface(cat, item_on.surface, name)))
+        names = [item_on.surface] + [g.surface for g in task.goal
+                                     if isinstance(g, st.OnSurface) and g.object.text == name]
+        found: dict[str, SurfaceInfo] = {}
+        for n in names:
+            found.setdefault(n.text, surface(cat, n, name))
+        out.append(ObjectInfo(name, False, joints, geoms, contact, tuple(found.values())))
     return tuple(out)
 
 

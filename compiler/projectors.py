@@ -66,25 +66,30 @@ class ProjectorFactory:
                      tuple(float(v) for v in pin.SE3ToXYZQUAT(handle_pose)), handle.mask, handle.object)
 
     # -- placements ----------------------------------------------------------------------------------------
-    def _surface_frames(self, o: str) -> tuple[int, int]:
+    def _surface_frames(self, o: str, s: str) -> tuple[int, int]:
         obj = self.objects[o]
-        return self.scene.frame_id(obj.contact.frame), self.scene.frame_id(obj.rests_on.frame)
+        return self.scene.frame_id(obj.contact.frame), self.scene.frame_id(obj.surface(s).frame)
 
-    def placement(self, o: str) -> Placement:
-        return self._once(("placement", o), lambda: Placement(f"placement {o}", *self._surface_frames(o), False))
+    def _label(self, o: str, s: str) -> str:
+        """`box`, or `box on drawer.inside` when the object may rest on several surfaces."""
+        return o if len(self.objects[o].surfaces) == 1 else f"{o} on {s}"
 
-    def preplacement(self, o: str) -> Placement:
+    def placement(self, o: str, s: str) -> Placement:
+        return self._once(("placement", o, s), lambda: Placement(
+            f"placement {self._label(o, s)}", *self._surface_frames(o, s), False))
+
+    def preplacement(self, o: str, s: str) -> Placement:
         height = max((h.clearance for h in self.handles.values() if h.object == o), default=0.05)
-        return self._once(("preplacement", o), lambda: Placement(
-            f"preplacement {o}", *self._surface_frames(o), False, rhs=(height, 0.0, 0.0)))
+        return self._once(("preplacement", o, s), lambda: Placement(
+            f"preplacement {self._label(o, s)}", *self._surface_frames(o, s), False, rhs=(height, 0.0, 0.0)))
 
-    def placement_complement(self, o: str) -> PlacementComplement:
-        return self._once(("placement complement", o), lambda: PlacementComplement(
-            f"placement complement {o}", *self._surface_frames(o)))
+    def placement_complement(self, o: str, s: str) -> PlacementComplement:
+        return self._once(("placement complement", o, s), lambda: PlacementComplement(
+            f"placement complement {self._label(o, s)}", *self._surface_frames(o, s)))
 
-    def rest_contacts(self, o: str) -> set[tuple[str, str]]:
+    def rest_contacts(self, o: str, s: str) -> set[tuple[str, str]]:
         obj = self.objects[o]
-        return {(a, b) for a in obj.geometries for b in obj.rests_on.geometries}
+        return {(a, b) for a in obj.geometries for b in obj.surface(s).geometries}
 
     # -- articulated objects -------------------------------------------------------------------------------
     def locked_joints(self, o: str) -> tuple[LockedJoint, ...]:

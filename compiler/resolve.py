@@ -15,6 +15,7 @@ from .errors import CompileError, Span
 from .packages import package_dirs
 from .placements import objects, placements
 from .resolve_scene import ConfigurationBuilder
+from .robot_constraints import global_constraints
 from .resolved import GripperInfo, HandleInfo, ResolvedTask, SurfaceInfo
 from .rules import graph_spec
 from .settings import planner_settings
@@ -173,6 +174,7 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
     q_start = configs.start()
     _check_goal(task)
     template, free = configs.goal(q_start)
+    robot_wide = global_constraints(loaded, scene, q_start)
     return ResolvedTask(
         task.path,
         task.text,
@@ -185,6 +187,9 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
         free,
         planner_settings(task),
         scene,
+        configs.start_rests,
+        configs.goal_rests,
+        robot_wide,
     )
 
 

@@ -9,7 +9,7 @@ import pinocchio as pin
 from . import syntax as st
 from .affordances import Robot
 from .errors import CompileError, Span, names_hint, part_span
-from .placements import place_hint
+from .placements import place_hint, pose_of
 
 _FLIP = pin.SE3(pin.utils.rotate("x", np.pi), np.zeros(3))
 WORKSPACE_MARGIN = 1.0  # [m] around the surfaces and robot bases, for free-flying objects
@@ -131,23 +131,19 @@ class ConfigurationBuilder:
             )
         raise CompileError(f"{name.text!r} is not a free-flying object", name.span, movable)
 
-    def _place(self, q: np.ndarray, item: st.OnSurface, expected=None) -> None:
+    def _place(self, q: np.ndarray, item: st.OnSurface) -> str:
+        """Put the object's root so its contact face lies on the surface at (x, y, yaw); returns the surface."""
         obj, root = self._object_root(item.object)
-        if item.surface.text != obj.rests_on.name:
-            raise CompileError(
-                f"{obj.name!r} rests on {obj.rests_on.name!r} in the scene; moving it to another "
-                "surface is not supported yet",
-                item.surface.span,
-                f"use {obj.rests_on.name} here",
-            )
-        self._check_inside(obj.rests_on, item)
+        surface_info = obj.surface(item.surface.text)  # the object's surfaces come from these statements
+        self._check_inside(surface_info, item)
         pin.framesForwardKinematics(self.model, self.data, q)
-        surface = self.data.oMf[self.scene.frame_id(obj.rests_on.frame)]
+        surface = self.data.oMf[self.scene.frame_id(surface_info.frame)]
         yaw = item.yaw.value if item.yaw else 0.0
         target = pin.SE3(pin.utils.rotate("z", yaw), np.array([item.x.value, item.y.value, 0.0]))
         contact = self.model.frames[self.scene.frame_id(obj.contact.frame)].placement  # in the root joint
         root_pose = surface * target * _FLIP * contact.inverse()
         q[root.idx_q : root.idx_q + 7] = pin.SE3ToXYZQUAT(root_pose)
+        return surface_info.name
 
     def _check_inside(self, surface, item: st.OnSurface) -> None:
         """(x, y) lies in the surface's convex polygon (its frame's xy plane)."""
@@ -162,19 +158,42 @@ class ConfigurationBuilder:
             f"to {max(ys):.3g} m, measured from its centre",
         )
 
-    def _bound_objects(self, q: np.ndarray) -> None:
+    def _bound_roots(self, q: np.ndarray) -> None:
+        """Free-flying objects and mobile robot bases move inside the workspace around surfaces and robots."""
         pin.framesForwardKinematics(self.model, self.data, q)
         points = [self.data.oMf[self.scene.frame_id(s.frame)].translation for s in self.cat.surfaces.values()]
         points += [np.asarray(s.placement[:3]) for s in self.scene.specs if s.kind == "robot"]
+        points += [q[j.idx_q : j.idx_q + 3] for _, j, _ in self._moving_roots() if j.nq == 7]
         lo = np.min(points, axis=0) - WORKSPACE_MARGIN
         hi = np.max(points, axis=0) + WORKSPACE_MARGIN
         lower, upper = self.model.lowerPositionLimit.copy(), self.model.upperPositionLimit.copy()
-        for o in self.objects:
-            if not o.articulated:
-                root = self.model.joints[self.scene.joint_id(f"{o.name}/root_joint")]
-                lower[root.idx_q : root.idx_q + 3], upper[root.idx_q : root.idx_q + 3] = lo, hi
-                lower[root.idx_q + 3 : root.idx_q + 7], upper[root.idx_q + 3 : root.idx_q + 7] = -1.0, 1.0
+        for _, j, kind in self._moving_roots():
+            n = 3 if kind == "freeflyer" else 2  # translation coordinates, then a quaternion or (cos, sin)
+            lower[j.idx_q : j.idx_q + n], upper[j.idx_q : j.idx_q + n] = lo[:n], hi[:n]
+            lower[j.idx_q + n : j.idx_q + j.nq], upper[j.idx_q + n : j.idx_q + j.nq] = -1.0, 1.0
         self.model.lowerPositionLimit, self.model.upperPositionLimit = lower, upper
+
+    def _moving_roots(self):
+        """(model name, root joint, freeflyer | planar) for every model whose root moves."""
+        out = []
+        for spec in self.scene.specs:
+            if spec.root_joint != "fixed":
+                out.append((spec.name, self.model.joints[self.scene.joint_id(f"{spec.prefix}root_joint")],
+                            spec.root_joint))
+        return out
+
+    def _place_robots(self, q: np.ndarray) -> None:
+        """`<robot> at <pose>` for a robot with a free-flying or planar base sets its root coordinates."""
+        roots = {name: (j, kind) for name, j, kind in self._moving_roots()}
+        for item in self.task.scene:
+            if isinstance(item, st.Placed) and item.model.text in roots:
+                j, kind = roots[item.model.text]
+                pose = pin.XYZQUATToSE3(np.array(pose_of(item.pose)))
+                if kind == "freeflyer":
+                    q[j.idx_q : j.idx_q + 7] = pin.SE3ToXYZQUAT(pose)
+                else:
+                    yaw = float(np.arctan2(pose.rotation[1, 0], pose.rotation[0, 0]))
+                    q[j.idx_q : j.idx_q + 4] = (pose.translation[0], pose.translation[1], np.cos(yaw), np.sin(yaw))
 
     # -- the two configurations ----------------------------------------------------------------------------
     def _apply(self, q: np.ndarray, items) -> list[int]:
@@ -197,18 +216,21 @@ class ConfigurationBuilder:
                 )
         q = pin.neutral(self.model)
         self._apply(q, self.task.scene)
-        self._bound_objects(q)
+        self._place_robots(q)
+        self._bound_roots(q)
+        self.start_rests = {}
         for item in self.task.scene:
             if isinstance(item, st.OnSurface):
-                self._place(q, item)
+                self.start_rests[item.object.text] = self._place(q, item)
         return q
 
     def goal(self, q_start: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         template = q_start.copy()
         touched = set(self._apply(template, self.task.goal))
+        self.goal_rests = dict(self.start_rests)
         for item in self.task.goal:
             if isinstance(item, st.OnSurface):
-                self._place(template, item)
+                self.goal_rests[item.object.text] = self._place(template, item)
             elif isinstance(item, st.RobotConfig) and item.config is None:
                 self._robot(item.robot)
             elif isinstance(item, st.Placed):

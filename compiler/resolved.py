@@ -52,7 +52,10 @@ class ObjectInfo:
     joints: tuple[str, ...]  # prefixed names of the joints a state locks when the object is not held
     geometries: tuple[str, ...]
     contact: SurfaceInfo | None  # the object's face that rests on a surface (free-flying objects)
-    rests_on: SurfaceInfo | None  # the environment surface it rests on while not held
+    surfaces: tuple[SurfaceInfo, ...]  # where it may rest while not held: the scene's first, then the goal's
+
+    def surface(self, name: str) -> SurfaceInfo:
+        return next(s for s in self.surfaces if s.name == name)
 
 
 @dataclass(frozen=True)
@@ -86,4 +89,7 @@ class ResolvedTask:
     goal_free: np.ndarray  # bool (nq,)
     settings: PlannerSettings
     scene: object  # runtime.scene.Scene built for resolution, reused by the compiler
+    start_rests: dict[str, str] = field(default_factory=dict)  # free-flying object -> surface at the start
+    goal_rests: dict[str, str] = field(default_factory=dict)  # ... and at the goal
+    global_constraints: tuple = ()  # runtime constraints that hold in every state (robot-wide)
     summary: str = ""

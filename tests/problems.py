@@ -81,7 +81,7 @@ def graph_spec() -> GraphSpec:
         tuple(f"table/table_{i}" for i in range(5)),
         ((-0.38, -0.58), (0.38, -0.58), (0.38, 0.58), (-0.38, 0.58)),
     )
-    box = ObjectInfo("box", False, ("box/root_joint",), ("box/box_0",), bottom, table)
+    box = ObjectInfo("box", False, ("box/root_joint",), ("box/box_0",), bottom, (table,))
     return GraphSpec((gripper,), (handle,), (box,), (("ur5.gripper", "box.top"),))
 
 

@@ -120,7 +120,7 @@ def arms_and_boxes(
             (),
             _owned(scene, b),
             SurfaceInfo(f"{b}.bottom", b, f"{b}/bottom", _owned(scene, b), box_polygon),
-            table,
+            (table,),
         )
         for b in boxes
     )
@@ -170,7 +170,7 @@ def ur5_door() -> tuple[Scene, GraphSpec]:
         FrameSpec("door/handle", "door/bar", DOOR_HANDLE_POSE),
     ]
     scene = Scene(specs, [str(share_dir())], frames)
-    door = ObjectInfo("door", True, ("door/hinge",), _owned(scene, "door"), None, None)
+    door = ObjectInfo("door", True, ("door/hinge",), _owned(scene, "door"), None, ())
     handle = HandleInfo(
         "door.handle", "door", "door/handle", "door/bar", DOOR_HANDLE_POSE, 0.05, (1.0, 0.0, 0.0), (True,) * 6
     )

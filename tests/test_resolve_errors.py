@@ -21,6 +21,7 @@ from leafwise.runtime.collision import CollisionChecker
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 LOCATED = re.compile(r"^\S+:\d+:\d+: error: ")
 
+STABLE_AFFORDANCES = ("box.yaml", "door.yaml", "table.yaml", "ur5.yaml")
 PICK_IMPORTS = 'import "affordances/ur5.yaml", "affordances/box.yaml", "affordances/table.yaml"'
 DOOR_IMPORTS = 'import "affordances/ur5.yaml", "affordances/door.yaml"'
 ARM = """\
@@ -62,7 +63,9 @@ def affordance(name: str, **changes: str) -> str:
 def workdir(tmp_path_factory) -> Path:
     """A folder with copies of specs/affordances and specs/models; nothing else is written to these."""
     root = tmp_path_factory.mktemp("resolve")
-    shutil.copytree(SPECS / "affordances", root / "affordances")
+    (root / "affordances").mkdir()
+    for name in STABLE_AFFORDANCES:  # a fixed set: hints listing the folder's files stay the same
+        shutil.copy(SPECS / "affordances" / name, root / "affordances" / name)
     shutil.copytree(SPECS / "models", root / "models")
     return root
 
@@ -174,14 +177,6 @@ GOLDEN_CASES = {
     "point_outside_the_surface_in_scene": (task(scene=f"{ARM}\n    box on table.top at (2, 0)"),),
     "point_outside_the_surface_in_goal": (task(goal="    box on table.top at (2, 0)"),),
     "free_in_the_scene": (task(scene=f"{ARM}\n{BOX}\n    ur5 free"),),
-    "goal_moves_object_to_another_surface": (
-        task(
-            imports=PICK_IMPORTS + ', "more/table2.yaml"',
-            scene=f"{ARM}\n    table2 at (-0.5, 0, 0)\n{BOX}",
-            goal="    box on table2.top at (0, 0)",
-        ),
-        {"table2.yaml": TABLE2},
-    ),
     "goal_places_object_with_a_full_pose": (task(goal="    box at (0.4, 0.2, 0.77)"),),
     # the goal
     "task_without_a_goal_block": (NO_GOAL,),
@@ -390,3 +385,21 @@ def test_task_without_a_goal_is_rejected(workdir, case):
     assert err.message == "the task has no goal" and "goal {" in err.hint
     line = text.splitlines().index("goal {" if case == "empty_goal_block" else "}") + 1
     assert err.span.line == line
+
+
+def test_goal_on_another_surface_compiles_with_a_state_per_surface(workdir):
+    """Moving an object between surfaces is a task, not a mistake: free states per surface, one release each."""
+    text = task(imports=PICK_IMPORTS + ', "more/table2.yaml"', scene=f"{ARM}\n    table2 at (-0.5, 0, 0)\n{BOX}",
+                goal="    box on table2.top at (0, 0)")
+    folder = workdir / "more_another_surface"
+    folder.mkdir(exist_ok=True)
+    (folder / "table2.yaml").write_text(TABLE2, encoding="utf-8")
+    path = workdir / "another_surface.task"
+    path.write_text(text.replace('"more/table2.yaml"', '"more_another_surface/table2.yaml"'), encoding="utf-8")
+    compiled = compile_task(str(path))
+    names = [s.name for s in compiled.graph.main_states()]
+    assert names == ["ur5.gripper grasps box.top", "box on table.top", "box on table2.top"]
+    assert compiled.problem.start_state.name == "box on table.top"
+    assert compiled.problem.goal.state.name == "box on table2.top"
+    releases = [t.name for t in compiled.graph.transitions["ur5.gripper grasps box.top"] if t.kind == "release"]
+    assert len(releases) == 2

@@ -84,11 +84,11 @@ def problem(name: str) -> Problem:
     g, h = spec.grippers[0].name, spec.handles[0].name
     sets = {
         "grasp": lambda: [factory.grasp(g, h)],  # the box is free: the state "holds the box"
-        "placement": lambda: [factory.placement("box"), factory.placement_complement("box")],
+        "placement": lambda: [factory.placement("box", "table.top"), factory.placement_complement("box", "table.top")],
         "grasp at rest": lambda: [
             factory.grasp(g, h),
-            factory.placement("box"),
-            factory.placement_complement("box"),
+            factory.placement("box", "table.top"),
+            factory.placement_complement("box", "table.top"),
         ],
         "door grasp": lambda: [factory.grasp(g, h)],  # the hinge is free
     }

@@ -161,9 +161,11 @@ class ConfigurationBuilder:
     def _bound_roots(self, q: np.ndarray) -> None:
         """Free-flying objects and mobile robot bases move inside the workspace around surfaces and robots."""
         pin.framesForwardKinematics(self.model, self.data, q)
-        points = [self.data.oMf[self.scene.frame_id(s.frame)].translation for s in self.cat.surfaces.values()]
+        points = [self.data.oMf[self.scene.frame_id(s.frame)].act(np.array([x, y, 0.0]))
+                  for s in self.cat.surfaces.values() for x, y in s.polygon]  # every surface's corners
         points += [np.asarray(s.placement[:3]) for s in self.scene.specs if s.kind == "robot"]
-        points += [q[j.idx_q : j.idx_q + 3] for _, j, _ in self._moving_roots() if j.nq == 7]
+        for _, j, kind in self._moving_roots():  # where mobile bases and free-flying objects start
+            points.append(q[j.idx_q : j.idx_q + 3] if kind == "freeflyer" else np.append(q[j.idx_q : j.idx_q + 2], 0.0))
         lo = np.min(points, axis=0) - WORKSPACE_MARGIN
         hi = np.max(points, axis=0) + WORKSPACE_MARGIN
         lower, upper = self.model.lowerPositionLimit.copy(), self.model.upperPositionLimit.copy()

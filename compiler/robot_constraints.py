@@ -5,10 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from leafwise.runtime.constraints import CenterOfMass, Constraint, Kinematics, RelativePose
+from leafwise.runtime.constraints import CenterOfMass, Constraint, Kinematics, Level, RelativePose
 
 from .affordances import Robot
 from .errors import CompileError, names_hint
+
+
+LEVEL_ROWS = {"z", "rx", "ry"}  # a pose in the world on these rows only: a Level constraint
 
 
 def _frame(scene, loaded, robot: str, name: str, key: tuple) -> int:
@@ -40,6 +43,11 @@ def global_constraints(loaded: dict, scene, q_start: np.ndarray) -> tuple[Constr
             name = f"{robot}.{c.name}"
             if c.type == "pose":
                 frame = _frame(scene, item, robot, c.frame, ("constraints", i, "frame"))
+                if ref == 0 and set(c.rows) <= LEVEL_ROWS:  # height and tilt in world axes: sliding is free
+                    level = Level(name, frame, 0, [r in c.rows for r in ("z", "rx", "ry")], np.zeros(3))
+                    level.rhs = level.full_value(kin)[level.rows]
+                    out.append(level)
+                    continue
                 target = kin.placement(ref).actInv(kin.placement(frame))
                 out.append(RelativePose(name, ref, frame, pin.SE3(target), c.mask()))
             else:

@@ -109,22 +109,25 @@ def _rotation_derivatives(r: np.ndarray, jac: np.ndarray):
 
 
 class _SurfaceRelative(Constraint):
-    """Pose of an object's contact frame (normal flipped inward) in an environment surface frame."""
+    """Pose of an object's contact frame (normal flipped inward unless `flip` is off) in a surface frame."""
+
+    flip = True
 
     def __init__(self, name: str, object_frame: int, surface_frame: int, leaf: bool,
                  rhs: Sequence[float] | None = None):
         super().__init__(name, leaf, rhs)
         self.object_frame, self.surface_frame = object_frame, surface_frame
+        self._flip = _FLIP if self.flip else pin.SE3.Identity()
 
     def _relative(self, kin: Kinematics) -> pin.SE3:
-        return kin.placement(self.surface_frame).actInv(kin.placement(self.object_frame) * _FLIP)
+        return kin.placement(self.surface_frame).actInv(kin.placement(self.object_frame) * self._flip)
 
     def _derivatives(self, kin: Kinematics):
         m = self._relative(kin)
         jo = kin.local_jacobian(self.object_frame)
         js = kin.local_jacobian(self.surface_frame)
         o_in_s = kin.placement(self.surface_frame).actInv(kin.placement(self.object_frame))
-        body = _FLIP.inverse().action @ (jo - o_in_s.inverse().action @ js)  # (6, nv)
+        body = self._flip.inverse().action @ (jo - o_in_s.inverse().action @ js)  # (6, nv)
         return m, _rotation_derivatives(m.rotation, body)
 
 
@@ -162,6 +165,29 @@ class Placement(_SurfaceRelative):
         ds = (z[0] * dz[0] + z[1] * dz[1]) / s if s >= 1e-8 else np.zeros_like(dz[0])
         dg = dg_ds * ds + dg_dzz * dz[2]
         return np.vstack([dp[2], -(dg * z[1] + g * dz[1]), dg * z[0] + g * dz[0]])
+
+
+class Level(Placement):
+    """A frame's height and tilt in a reference frame (the world): [z, swing_x, swing_y] of its z axis, on the
+    rows of `mask`, kept at `rhs` — a foot parallel to the floor at constant height, a waist kept vertical;
+    the frame may still slide and turn about the vertical."""
+
+    flip = False
+
+    def __init__(self, name: str, frame: int, reference: int, mask: Sequence[bool], rhs: Sequence[float]):
+        self.rows = np.flatnonzero(np.asarray(mask, dtype=bool))
+        self.dim = len(self.rows)
+        super().__init__(name, frame, reference, False)
+        self.rhs = np.asarray(rhs, dtype=float)[self.rows]
+
+    def value(self, kin: Kinematics) -> np.ndarray:
+        return super().value(kin)[self.rows]
+
+    def jacobian(self, kin: Kinematics) -> np.ndarray:
+        return super().jacobian(kin)[self.rows]
+
+    def full_value(self, kin: Kinematics) -> np.ndarray:
+        return super().value(kin)
 
 
 class PlacementComplement(_SurfaceRelative):

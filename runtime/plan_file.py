@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .constraints import PlacementComplement
 from .roadmap import Segment
 
 FORMAT = "leafwise.plan/1"
@@ -56,7 +57,19 @@ def segment_state(segment: Segment) -> str:
     return edge.target.name if not edge.target.waypoint else edge.source.name
 
 
-def _segment(segment: Segment) -> dict:
+def _rests(model, edge) -> list[dict]:
+    """Objects resting along the motion and the (URDF) frame of what supports them: such an object keeps
+    its pose relative to that frame, which moves when the support does (a box in a drawer)."""
+    out = []
+    for c in edge.path_constraints:
+        if isinstance(c, PlacementComplement):
+            obj = model.frames[c.object_frame].name.split("/")[0]
+            support = model.frames[model.frames[c.surface_frame].parentFrame].name
+            out.append({"object": obj, "support_frame": support})
+    return sorted(out, key=lambda r: r["object"])
+
+
+def _segment(model, segment: Segment) -> dict:
     edge = segment.edge
     contacts = sorted(sorted(pair) for pair in edge.allowed_contacts)
     return {
@@ -66,6 +79,7 @@ def _segment(segment: Segment) -> dict:
         "to": edge.target.name,
         "grasps": [g.to_json() for g in edge.grasps],
         "allowed_contacts": [list(p) for p in contacts],
+        "rests": _rests(model, edge),
         "configurations": [[float(v) for v in q] for q in segment.configurations],  # (k, nq)
     }
 
@@ -85,7 +99,7 @@ def plan_to_json(problem, result, task_path: str, task_text: str, seed: int) -> 
             "package_dirs": [str(d) for d in scene.package_dirs],
         },
         "joints": [{"name": name, "nq": int(nq)} for name, _, nq, _ in scene.joints()],
-        "segments": [_segment(s) for s in result.segments],
+        "segments": [_segment(scene.model, s) for s in result.segments],
     }
 
 

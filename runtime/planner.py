@@ -153,13 +153,20 @@ class Planner:
                     return None
             configs, complete = self.steer.path(q_prev, q_target, edge)
             if not complete:
-                if k == 0 and len(configs) > 1:  # partial progress stays in the source leaf
+                if k == 0 and len(configs) > 1 and self._stays_in_source(edge):  # partial progress
                     return self._add(tree, near, configs[-1], edge.source, [self._in_leaf(edge, configs)])
                 self.counters["extension_failures"] += 1
                 return None
             segments.append(Segment(edge, configs))
             q_prev = q_target
         return self._add(tree, near, q_prev, transition.target, segments)
+
+    @staticmethod
+    def _stays_in_source(edge) -> bool:
+        """An edge whose path keeps all of its source state's constraints: a motion cut short along it is a
+        node of the source state (not so for a release that lets go of the handle from the first step)."""
+        kept = {id(c) for c in edge.path_constraints}
+        return all(id(c) in kept for c in edge.source.constraints + edge.source.leaf_constraints)
 
     def _in_leaf(self, edge, configs) -> Segment:
         """A motion that did not leave its source state, labelled with that state's loop edge when it keeps

@@ -143,7 +143,7 @@ class _Verifier:
                 self.continuity(at, qs[k - 1], q)
             self.collisions(at, q, gd)
             self.grasps(at, grasps)
-        self.still(where, seg["grasps"], qs)
+        self.still(where, seg["grasps"], qs, seg.get("rests", []))
         self.checked["segments"] += 1
         self.checked["configurations"] += len(qs)
 
@@ -258,10 +258,15 @@ class _Verifier:
                     out.add(name)
         return out
 
-    def still(self, where: str, grasps: list, qs: np.ndarray) -> None:
-        """Objects nobody holds keep their joints: measured on the Lie group, so q and -q are one rotation."""
+    def still(self, where: str, grasps: list, qs: np.ndarray, rests: list) -> None:
+        """Objects nobody holds keep their joints, or, when they rest on a support, their pose relative to
+        it: measured on the Lie group, so q and -q are one rotation."""
         held = self.held(grasps)
-        moving = [(name, j) for name, joints in self.objects.items() if name not in held for j in joints]
+        on = {r["object"]: r["support_frame"] for r in rests}
+        for name in [n for n in on if n not in held]:
+            self.rests_on(where, name, on[name], qs)
+        moving = [(name, j) for name, joints in self.objects.items() if name not in held and name not in on
+                  for j in joints]
         if not moving:
             return
         tangents = np.array([pin.difference(self.model, qs[0], q) for q in qs])  # (k, nv)
@@ -275,6 +280,24 @@ class _Verifier:
                     f"{where} configuration {int(bad[0])}: {name!r} is not held but "
                     f"joint {self.model.names[j]!r} moved {float(moved[bad[0]]):.4g}",
                 )
+
+    def rests_on(self, where: str, name: str, support: str, qs: np.ndarray) -> None:
+        """The object's root keeps its pose in the support's frame along the segment."""
+        root = self.model.getFrameId(f"{name}/root_joint", pin.JOINT)
+        frame = self.model.getFrameId(support)
+        if root >= self.model.nframes or frame >= self.model.nframes:
+            self.problems.add("still", f"{where}: {name!r} rests on unknown frame {support!r}")
+            return
+        poses = []
+        for q in qs:
+            pin.framesForwardKinematics(self.model, self.data, q)
+            poses.append(self.data.oMf[frame].actInv(self.data.oMf[root]))
+        for k, pose in enumerate(poses):
+            moved = float(np.max(np.abs(pin.log6(poses[0].actInv(pose)).vector)))
+            if moved > STILL_TOL:
+                self.problems.add("still", f"{where} configuration {k}: {name!r} rests on {support!r} but "
+                                           f"moved {moved:.4g} relative to it")
+                return
 
 
 def _joint_text(joints: list[dict]) -> str:

@@ -12,6 +12,7 @@ from leafwise.runtime import constraints as constraints_module
 from leafwise.runtime.constraints import (
     CenterOfMass,
     Constraint,
+    Level,
     Kinematics,
     LockedJoint,
     Placement,
@@ -153,7 +154,20 @@ def _com_in_moving_frame():  # ... expressed in a frame that moves (the box's ha
     return scene.model, CenterOfMass("com", scene.model, root, scene.frame_id("box/top"), (True,) * 3)
 
 
+def _level():  # the gripper's height and tilt in the world (a foot kept parallel to the floor)
+    scene, _ = scenes.ur5_box_table()
+    return scene.model, Level("level", scene.frame_id("ur5/gripper"), 0, (True, True, True), np.zeros(3))
+
+
+def _level_tilt_only():  # the tilt of a frame relative to another moving frame
+    scene, _ = scenes.ur5_box_table()
+    return scene.model, Level("level", scene.frame_id("ur5/gripper"), scene.frame_id("box/top"),
+                              (False, True, True), np.zeros(3))
+
+
 CASES = {
+    "level in the world": _level,
+    "level, tilt rows, in a moving frame": _level_tilt_only,
     "centre of mass in the world": _com_in_world,
     "centre of mass in a moving frame": _com_in_moving_frame,
     "relative pose, full mask": _grasp_full,

@@ -59,7 +59,7 @@ def test_plan_has_the_design_keys(data):
     assert [m["name"] for m in data["scene"]["models"]] == ["ur5", "box", "table"]
     assert data["joints"][-1] == {"name": "box/root_joint", "nq": 7}
     seg = data["segments"][0]
-    assert list(seg) == ["edge", "state", "from", "to", "grasps", "allowed_contacts", "configurations"]
+    assert list(seg) == ["edge", "state", "from", "to", "grasps", "allowed_contacts", "rests", "configurations"]
 
 
 def test_segment_state_is_the_source_if_main_else_the_target_if_main(data):
@@ -142,7 +142,7 @@ def test_verify_rejects_an_object_moved_while_not_held(data):
     bad["segments"][0]["configurations"][-1][BOX.start] += 0.01  # [m] box x
     report = verify_plan(bad)
     assert "still" in kinds(report)
-    assert any("'box' is not held" in p for p in report.problems)
+    assert any("'box' rests on 'table/table' but moved" in p for p in report.problems)
 
 
 def test_verify_rejects_a_broken_grasp(data):

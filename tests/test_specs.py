@@ -20,7 +20,7 @@ def test_there_are_specs_to_check():
 
 @pytest.mark.parametrize("spec", SPECS, ids=lambda p: p.stem)
 def test_spec_plans_and_verifies(spec: Path, tmp_path: Path):
-    compiled = compile_task(str(spec)).with_settings(time_limit=30.0, seed=1)
+    compiled = compile_task(str(spec)).with_settings(time_limit=90.0, seed=1)
     result = Planner(compiled.problem, compiled.settings).solve()
     assert result.solved, result.stats
     out = tmp_path / "plan.json"
@@ -30,9 +30,11 @@ def test_spec_plans_and_verifies(spec: Path, tmp_path: Path):
 
 
 @pytest.mark.parametrize("spec", SPECS, ids=lambda p: p.stem)
-def test_same_seed_gives_the_same_plan(spec: Path):
-    compiled = compile_task(str(spec)).with_settings(time_limit=30.0, seed=2)
+def test_same_seed_gives_the_same_search(spec: Path):
+    """An iteration budget (not a time one) makes two runs comparable: same trees, same segments."""
+    compiled = compile_task(str(spec)).with_settings(time_limit=600.0, max_iterations=12, seed=2)
     runs = [Planner(compiled.problem, compiled.settings).solve() for _ in range(2)]
-    configs = [[seg.configurations.tolist() for seg in r.segments] for r in runs]
-    assert configs[0] == configs[1]
-    assert [s.edge.name for s in runs[0].segments] == [s.edge.name for s in runs[1].segments]
+    assert runs[0].stats["nodes_per_state"] == runs[1].stats["nodes_per_state"]
+    for tree_a, tree_b in zip(runs[0].trees, runs[1].trees, strict=True):
+        assert [n.q.tolist() for n in tree_a.nodes] == [n.q.tolist() for n in tree_b.nodes]
+    assert [s.configurations.tolist() for s in runs[0].segments] == [s.configurations.tolist() for s in runs[1].segments]

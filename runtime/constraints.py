@@ -159,12 +159,20 @@ class Placement(_SurfaceRelative):
         return np.array([m.translation[2], -g * z[1], g * z[0]])
 
     def jacobian(self, kin: Kinematics) -> np.ndarray:
+        return self.value_and_jacobian(kin)[1]
+
+    def value_and_jacobian(self, kin: Kinematics) -> tuple[np.ndarray, np.ndarray]:
         m, (dp, _, dz) = self._derivatives(kin)
         z = m.rotation[:, 2]
         g, dg_ds, dg_dzz, s = self._swing(z)
         ds = (z[0] * dz[0] + z[1] * dz[1]) / s if s >= 1e-8 else np.zeros_like(dz[0])
         dg = dg_ds * ds + dg_dzz * dz[2]
-        return np.vstack([dp[2], -(dg * z[1] + g * dz[1]), dg * z[0] + g * dz[0]])
+        jac = np.vstack([dp[2], -(dg * z[1] + g * dz[1]), dg * z[0] + g * dz[0]])
+        if z[2] < 0 and s < 1e-8:
+            value = np.array([m.translation[2], np.pi, 0.0])
+        else:
+            value = np.array([m.translation[2], -g * z[1], g * z[0]])
+        return value, jac
 
 
 class Level(Placement):
@@ -183,8 +191,9 @@ class Level(Placement):
     def value(self, kin: Kinematics) -> np.ndarray:
         return super().value(kin)[self.rows]
 
-    def jacobian(self, kin: Kinematics) -> np.ndarray:
-        return super().jacobian(kin)[self.rows]
+    def value_and_jacobian(self, kin: Kinematics) -> tuple[np.ndarray, np.ndarray]:
+        value, jac = super().value_and_jacobian(kin)
+        return value[self.rows], jac[self.rows]
 
     def full_value(self, kin: Kinematics) -> np.ndarray:
         return super().value(kin)

@@ -47,6 +47,8 @@ class Planner:
         for name, iq, nq, _ in problem.scene.joints():
             if problem.scene.owner_kind(name) == "object":
                 self.object_mask[iq : iq + nq] = True
+        self.robot_roots = [problem.scene.model.joints[problem.scene.joint_id(f"{s.prefix}root_joint")].idx_q
+                            for s in problem.scene.specs if s.kind == "robot" and s.root_joint == "freeflyer"]
         self.adaptive = AdaptiveProbabilities(problem.graph) if settings.adaptive else None
         self.seen_leaves: set[tuple] = set()
         self.counters = {"extensions": 0, "extension_failures": 0, "projection_failures": 0, "connections": 0}
@@ -120,7 +122,7 @@ class Planner:
         added = 0
         for _ in range(200 * self.settings.goal_samples):
             q = np.where(goal.free, sample_configuration(self.model, self.rng), goal.template)
-            q = cs.project(q, rhs)
+            q = cs.project(np.where(goal.free, self._projection_start(goal.template, q), q), rhs)
             if q is not None and self.checker.free(q, goal.state.allowed_contacts):
                 self._add_root(GOAL, q, goal.state)
                 added += 1
@@ -139,7 +141,7 @@ class Planner:
         self.counters["extensions"] += 1
         node = tree.nodes[near]
         q_prev, segments = node.q, []
-        start = np.where(self.object_mask, node.q, q_rand)
+        start = self._projection_start(node.q, q_rand)
         for k, edge in enumerate(transition.edges):
             cs = self.steer.constraint_set(edge.target_constraints)
             q_target = cs.project(start if k == 0 else q_prev, cs.rhs_from(q_prev))
@@ -160,6 +162,20 @@ class Planner:
             segments.append(Segment(edge, configs))
             q_prev = q_target
         return self._add(tree, near, q_prev, transition.target, segments)
+
+    def _projection_start(self, q_near: np.ndarray, q_rand: np.ndarray) -> np.ndarray:
+        """Where projection starts: q_rand, but objects where q_near has them, and a free-flying robot base
+        (a humanoid) at q_near's height and tilt, turned about the vertical by q_rand's heading."""
+        start = np.where(self.object_mask, q_near, q_rand)
+        for iq in self.robot_roots:
+            near = pin.XYZQUATToSE3(q_near[iq : iq + 7])
+            rand = pin.XYZQUATToSE3(q_rand[iq : iq + 7])
+            turn = np.arctan2(rand.rotation[1, 0], rand.rotation[0, 0]) - np.arctan2(near.rotation[1, 0],
+                                                                                     near.rotation[0, 0])
+            pose = pin.SE3(pin.utils.rotate("z", turn) @ near.rotation,
+                           np.array([rand.translation[0], rand.translation[1], near.translation[2]]))
+            start[iq : iq + 7] = canonical(pin.SE3ToXYZQUAT(pose), [slice(3, 7)])
+        return start
 
     @staticmethod
     def _stays_in_source(edge) -> bool:
@@ -224,6 +240,14 @@ class Planner:
         self.counters["connections"] += 1
         qa, qb = self.trees[START].nodes[a].q, self.trees[GOAL].nodes[b].q
         edges = transition.edges
+        segments = []
+        if len(edges) > 1 or edges[0].source is not edges[0].target:
+            lead = self._into_leaf_of(self.trees[START].nodes[a].state, edges, qa, qb)
+            if lead is None:
+                return None
+            if lead.configurations.shape[0] > 1:
+                segments.append(lead)
+                qa = lead.configurations[-1]
         points = [qa]
         for k in range(len(edges) - 1):
             q = self._join_waypoint(edges, k, points, qb)
@@ -231,13 +255,36 @@ class Planner:
                 return None
             points.append(q)
         points.append(qb)
-        segments = []
         for k, edge in enumerate(edges):
             configs, complete = self.steer.path(points[k], points[k + 1], edge)
             if not complete:
                 return None
             segments.append(Segment(edge, configs))
         return a, b, segments
+
+    def _into_leaf_of(self, state, edges, qa: np.ndarray, qb: np.ndarray) -> Segment | None:
+        """Before a transition that must end at qb, move qa inside its own leaf to where the leaves the
+        transition keeps up to qb take qb's values (a door held open to the goal's angle before letting go,
+        a box carried above its goal spot): the foliation connects the trees, not luck. A one-configuration
+        segment when nothing needs to move."""
+        loop = self.problem.graph.loop_edge(state)
+        last = len(edges) - 1
+        holds = [{id(c) for c in e.path_constraints} for e in edges]
+        to_end = [c for c in edges[0].path_constraints
+                  if c.leaf and all(id(c) in holds[j] for j in range(last + 1))]
+        if loop is None or not to_end:
+            return Segment(edges[0], qa[None, :])
+        want = self.steer.constraint_set(to_end).rhs_from(qb)
+        have = self.steer.constraint_set(to_end).rhs_from(qa)
+        if all(np.allclose(w, h, atol=1e-6) for w, h in zip(want, have, strict=True)):
+            return Segment(edges[0], qa[None, :])
+        cs = self.steer.constraint_set(loop.path_constraints + tuple(to_end))
+        rhs = self.steer.constraint_set(loop.path_constraints).rhs_from(qa) + want
+        target = cs.project(qa, rhs)
+        if target is None:
+            return None
+        configs, complete = self.steer.path(qa, target, loop)
+        return Segment(loop, configs) if complete else None
 
     def _join_waypoint(self, edges, k: int, points: list, qb: np.ndarray):
         """The waypoint between edges k and k+1. A leaf constraint keeps one value along the consecutive edges

@@ -50,6 +50,7 @@ def _parser() -> _Parser:
     run.add_argument("--no-rrd", action="store_true", help="do not write a recording")
     run.add_argument("--time-limit", type=float, metavar="SECONDS", help="planning time limit")
     run.add_argument("--iterations", type=int, help="iteration limit")
+    run.add_argument("--adaptive", action="store_true", help="learn transition probabilities while searching")
     run.add_argument("--quiet", action="store_true", help="print nothing but errors")
     check = sub.add_parser("check", help="compile only: report the graph's size")
     check.add_argument("spec")

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import colorsys
-import hashlib
 import os
 import tempfile
 from pathlib import Path
@@ -12,94 +10,24 @@ import numpy as np
 import pinocchio as pin
 
 from .observer import Observer
+from .recording_graph import graph_view
+from .recording_shapes import (
+    camera,
+    end_effector,
+    geometry_names,
+    hashed_color,
+    leaf_color,
+    mesh_arrays,
+    rgba,
+)
+from .recording_text import summary_markdown
 from .statistics import exploration_stats
 
 FLUSH_EVERY = 20  # iterations between two batches of tree nodes and metrics
 TREE_NAMES = ("start", "goal")
-TREE_VALUE = (0.85, 0.5)  # HSV value: the goal tree is drawn darker than the start tree
 TREE_RADIUS = (0.008, 0.012)  # [m] point radii; the goal tree's points are larger
 EDGE_RADIUS = 0.0025  # [m]
 TRACE_RADIUS = 0.004  # [m]
-DEFAULT_GREY = (0.9, 0.9, 0.9, 1.0)  # pinocchio's colour for visuals without a material
-ROBOT_GREY = (0.55, 0.58, 0.65, 1.0)  # drawn instead: light grey vanishes on the light theme
-
-
-def _hashed_color(key: str, value: float = 0.85, saturation: float = 0.75) -> tuple[int, int, int]:
-    """A colour that depends only on `key` (stable across runs and machines)."""
-    hue = int.from_bytes(hashlib.sha1(key.encode("utf-8")).digest()[:4], "big") / 2**32
-    return tuple(int(255 * c) for c in colorsys.hsv_to_rgb(hue, saturation, value))
-
-
-def _rgba(color) -> tuple[int, int, int, int]:
-    c = ROBOT_GREY if tuple(np.round(color, 3)) == DEFAULT_GREY else color
-    return tuple(int(round(255 * float(v))) for v in c)
-
-
-def _strip_prefix(name: str, prefix: str) -> str:
-    return name[len(prefix) :] if prefix and name.startswith(prefix) else name
-
-
-def _mesh_arrays(bvh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Vertices (n, 3), triangles (m, 3) and per-vertex normals (n, 3) of a coal BVH model."""
-    vertices = np.array(bvh.vertices(), dtype=np.float32)
-    tris = np.array(
-        [[t[0], t[1], t[2]] for t in (bvh.tri_indices(i) for i in range(bvh.num_tris))], dtype=np.uint32
-    )
-    faces = np.cross(vertices[tris[:, 1]] - vertices[tris[:, 0]], vertices[tris[:, 2]] - vertices[tris[:, 0]])
-    normals = np.zeros_like(vertices)
-    for k in range(3):
-        np.add.at(normals, tris[:, k], faces)
-    normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
-    return vertices, tris, normals
-
-
-def _end_effector(problem) -> tuple[int, pin.SE3]:
-    """(frame id, offset in it) of the point drawn for tree nodes: the first grasp's gripper point, else the
-    last frame of the first robot."""
-    model = problem.scene.model
-    grasps = [g for s in problem.graph.states for g in s.grasps] + [
-        g for e in problem.graph.edges for g in e.grasps
-    ]
-    for g in grasps:
-        fid = model.getFrameId(g.gripper_frame)
-        if fid < model.nframes:
-            return fid, pin.XYZQUATToSE3(np.asarray(g.gripper_pose, dtype=float))
-    robot = next((s for s in problem.scene.specs if s.kind == "robot"), None)
-    names = [f.name for f in model.frames]
-    ids = [i for i, n in enumerate(names) if robot is not None and n.startswith(robot.prefix)]
-    return (ids[-1] if ids else model.nframes - 1), pin.SE3.Identity()
-
-
-def _label_id(state: str, transition) -> str:
-    return f"{state} -> {transition.name}"
-
-
-def _graph_layout(graph, first: str) -> dict[str, list[float]]:
-    """Graph view positions: main states on a circle (`first` on top: long labels stack best vertically),
-    waypoints evenly along the chains between them, each transition's label beside its first edge (loops'
-    labels outside the circle)."""
-    mains = sorted(graph.main_states(), key=lambda s: s.name != first)
-    radius = 0.0 if len(mains) == 1 else 200.0 * max(1.0, len(mains) / 2)
-    angles = [2 * np.pi * i / len(mains) for i in range(len(mains))]
-    pos = {
-        s.name: radius * np.array([np.sin(a), -0.5 * np.cos(a)]) for s, a in zip(mains, angles, strict=True)
-    }
-    labels = {}
-    for state, transitions in graph.transitions.items():
-        for t in transitions:
-            a, b = pos[state], pos[t.target.name]
-            chain = [e.target.name for e in t.edges[:-1]]
-            for k, name in enumerate(chain):
-                pos.setdefault(name, a + (b - a) * (k + 1) / (len(chain) + 1))
-            if t.edges[0].target.name == state:  # a loop: outside the circle
-                out = a / np.linalg.norm(a) if np.linalg.norm(a) > 0 else np.array([0.0, -1.0])
-                labels[_label_id(state, t)] = a + 30.0 * out
-            else:
-                d = pos[t.edges[0].target.name] - a
-                normal = np.array([-d[1], d[0]]) / max(float(np.linalg.norm(d)), 1e-9)
-                labels[_label_id(state, t)] = a + d / 2 + 90.0 * normal
-    pos.update(labels)
-    return {k: [float(v[0]), float(v[1])] for k, v in pos.items()}
 
 
 class RerunRecorder(Observer):
@@ -126,7 +54,7 @@ class RerunRecorder(Observer):
         self.model = self.scene.model
         self.data = self.model.createData()
         self.visual_data = pin.GeometryData(self.scene.visual)
-        self.ee_frame, self.ee_offset = _end_effector(problem)
+        self.ee_frame, self.ee_offset = end_effector(problem)
         self.geometries = self._geometry_paths()
         self.rec = self.rr.RecordingStream(self.application_id)
         fd, self._tmp = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=".tmp", dir=self.path.parent)
@@ -145,7 +73,7 @@ class RerunRecorder(Observer):
         pos = self._ee_position(node.q)
         self._positions[tree.index][node_index] = pos
         entry = self._nodes.setdefault(node.state.name, {k: [] for k in ("p", "c", "r", "s", "sc")})
-        color = _hashed_color(f"{node.state.name}|{node.leaf!r}", TREE_VALUE[tree.index])
+        color = leaf_color(node.state.name, node.leaf, tree.index)
         entry["p"].append(pos)
         entry["c"].append(color)
         entry["r"].append(TREE_RADIUS[tree.index])
@@ -186,22 +114,14 @@ class RerunRecorder(Observer):
     # -- scene ---------------------------------------------------------------------------------------------
     def _geometry_paths(self) -> list[tuple[str, pin.GeometryObject]]:
         """`world/<model>/<geometry>` for every visual geometry, the model's prefix dropped from its name."""
-        rr, specs, out = self.rr, self.scene.specs, []
-        by_name = {s.name: s for s in specs}
-        for g in self.scene.visual.geometryObjects:
-            spec = next((s for s in specs if s.prefix and g.name.startswith(s.prefix)), None)
-            spec = spec or by_name.get(self.scene.geometry_owner.get(g.name, ""))
-            model_name, local = (
-                ("scene", g.name) if spec is None else (spec.name, _strip_prefix(g.name, spec.prefix))
-            )
-            out.append(
-                (f"world/{rr.escape_entity_path_part(model_name)}/{rr.escape_entity_path_part(local)}", g)
-            )
-        return out
+        escape = self.rr.escape_entity_path_part
+        return [
+            (f"world/{escape(model)}/{escape(local)}", g) for model, local, g in geometry_names(self.scene)
+        ]
 
     def _shape(self, g: pin.GeometryObject):
         """The rerun archetype drawing a visual geometry in its own frame, or None for unsupported shapes."""
-        rr, shape, color = self.rr, g.geometry, _rgba(g.meshColor)
+        rr, shape, color = self.rr, g.geometry, rgba(g.meshColor)
         if isinstance(shape, pin.coal.Box):
             return rr.Boxes3D(half_sizes=[shape.halfSide], colors=[color], fill_mode="solid")
         if isinstance(shape, pin.coal.Cylinder):
@@ -211,7 +131,7 @@ class RerunRecorder(Observer):
         if isinstance(shape, pin.coal.Sphere):
             return rr.Ellipsoids3D(half_sizes=[[shape.radius] * 3], colors=[color], fill_mode="solid")
         if isinstance(shape, pin.coal.BVHModelBase) and shape.num_tris > 0:
-            vertices, tris, normals = _mesh_arrays(shape)  # pinocchio already applied meshScale
+            vertices, tris, normals = mesh_arrays(shape)  # pinocchio already applied meshScale
             return rr.Mesh3D(
                 vertex_positions=vertices, triangle_indices=tris, vertex_normals=normals, albedo_factor=color
             )
@@ -241,62 +161,21 @@ class RerunRecorder(Observer):
     # -- graph and summary ---------------------------------------------------------------------------------
     def _log_graph(self) -> None:
         """States as nodes (waypoints small), one small node per transition labelled with its probability."""
-        rr, graph = self.rr, self.problem.graph
-        layout = _graph_layout(graph, self.problem.start_state.name)
-        ids, labels, colors, radii, edges = [], [], [], [], []
-        for s in graph.states:
-            ids.append(s.name)
-            labels.append(s.name.split(" | ")[0] if s.waypoint else s.name)
-            colors.append((150, 150, 160) if s.waypoint else _hashed_color(s.name))
-            radii.append(5.0 if s.waypoint else 12.0)
-        for state, transitions in graph.transitions.items():
-            for t in transitions:
-                ids.append(_label_id(state, t))
-                labels.append(f"{t.kind} {t.probability:.2f}")
-                colors.append((90, 90, 90))
-                radii.append(2.0)
-                edges += [(state, _label_id(state, t)), (_label_id(state, t), t.edges[0].target.name)]
-                edges += [(e.source.name, e.target.name) for e in t.edges[1:]]
-        positions = [layout[i] for i in ids]
+        rr, view = self.rr, graph_view(self.problem.graph, self.problem.start_state.name)
         nodes = rr.GraphNodes(
-            ids, positions=positions, labels=labels, colors=colors, radii=radii, show_labels=True
+            view.ids,
+            positions=view.positions,
+            labels=view.labels,
+            colors=view.colors,
+            radii=view.radii,
+            show_labels=True,
         )
-        self.rec.log("graph", nodes, rr.GraphEdges(edges, graph_type="directed"), static=True)
+        self.rec.log("graph", nodes, rr.GraphEdges(view.edges, graph_type="directed"), static=True)
 
     def _log_summary(self, result) -> None:
-        """Markdown: the result and its statistics (once known), then the plan, transitions and states."""
-        graph, lines = self.problem.graph, [f"# {self.task or 'leafwise plan'}", ""]
-        if result is None:
-            lines += ["*planning…*", ""]
-        else:
-            lines += [
-                f"**{'solved' if result.solved else 'not solved'}**, {len(result.segments)} segments",
-                "",
-            ]
-            lines += ["| statistic | value |", "|---|---|"] + [
-                f"| {k} | {v:.4g} |" if isinstance(v, float) else f"| {k} | {v} |"
-                for k, v in result.stats.items()
-            ]
-            lines += ["", "## Plan", ""] + [
-                f"{i}. {seg.edge.name} ({len(seg.configurations)} configurations)"
-                for i, seg in enumerate(result.segments)
-            ]
-        lines += ["", "## Transitions", ""]
-        for state, transitions in graph.transitions.items():
-            lines += [
-                f"- {state} → **{t.name}** ({t.kind}, p = {t.probability:.3f}, {len(t.edges)} edges)"
-                for t in transitions
-            ]
-        lines += ["", "## States", ""]
-        for s in graph.states:
-            kind = "waypoint" if s.waypoint else f"priority {s.priority}"
-            lines.append(
-                f"- **{s.name}** ({kind}, {len(s.constraints)} constraints, "
-                f"{len(s.leaf_constraints)} leaf constraints)"
-            )
-        self.rec.log(
-            "summary", self.rr.TextDocument("\n".join(lines), media_type="text/markdown"), static=True
-        )
+        """The summary document: the result once known, then the plan, transitions and states."""
+        text = summary_markdown(self.task, self.problem.graph, result)
+        self.rec.log("summary", self.rr.TextDocument(text, media_type="text/markdown"), static=True)
 
     # -- search and metrics --------------------------------------------------------------------------------
     def _flush(self, iteration: int, trees) -> None:
@@ -362,7 +241,7 @@ class RerunRecorder(Observer):
         rr, rec = self.rr, self.rec
         ends = starts[1:] + [len(trace)]
         strips = [trace[max(a - 1, 0) : b] for a, b in zip(starts, ends, strict=True)]
-        colors = [_hashed_color(segment_state(seg), 0.75) for seg in segments]
+        colors = [hashed_color(segment_state(seg), 0.75) for seg in segments]
         rec.log("plan/trace", rr.LineStrips3D(strips, colors=colors, radii=TRACE_RADIUS), static=True)
         rec.log("plan/gripper", rr.Points3D.from_fields(radii=[0.012], colors=[(20, 20, 20)]), static=True)
         rec.reset_time()  # the segment names belong to plan_time only
@@ -374,27 +253,10 @@ class RerunRecorder(Observer):
         rec.reset_time()
 
     # -- layout --------------------------------------------------------------------------------------------
-    def _camera(self) -> tuple[np.ndarray, np.ndarray]:
-        """(eye position, look target): the moving geometry's centre, seen from the front right and above."""
-        placements = self._placements(self.problem.q_start)
-        every = np.array([m.translation for m in placements])  # (ngeoms, 3)
-        moving = np.array(
-            [
-                m.translation
-                for m, (_, g) in zip(placements, self.geometries, strict=True)
-                if g.parentJoint != 0
-            ]
-        ).reshape(-1, 3)
-        focus = moving if len(moving) else every
-        target = (focus.min(axis=0) + focus.max(axis=0)) / 2
-        size = max(float(np.linalg.norm(every.max(axis=0) - every.min(axis=0))), 0.5)  # [m]
-        direction = np.array([1.0, -1.2, 0.7]) / np.linalg.norm([1.0, -1.2, 0.7])
-        return target + 1.3 * size * direction, target
-
     def _blueprint(self, solved: bool):
         import rerun.blueprint as rrb
 
-        eye, target = self._camera()
+        eye, target = camera(self._placements(self.problem.q_start), [g for _, g in self.geometries])
         scene = rrb.Spatial3DView(
             name="scene",
             origin="/",

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 import pinocchio as pin
 
 from .plan_file import FORMAT
 from .scene import ModelSpec, Scene, pose_to_se3
 from .steering import CONTINUITY
+from .verify_joints import object_joints, unit_ranges
+from .verify_report import Problems, VerifyReport
 
 LIMIT_TOL = 1e-6  # [rad or m] beyond a joint limit
 NORM_TOL = 1e-6  # on |quaternion| - 1 (and |(cos, sin)| - 1)
@@ -18,81 +18,17 @@ JOIN_TOL = 1e-6  # [rad or m] between the last configuration of a segment and th
 STILL_TOL = 1e-6  # [rad or m] motion of an object nobody holds (tangent space: q and -q are equal)
 GRASP_TOL = 1e-3  # on log6 of the gripper-handle error, per unmasked row [m or rad]
 PENETRATION = 1e-3  # [m] accepted penetration depth between geometries
-MAX_PER_KIND = 5  # problems listed per kind; the rest are counted
-
-
-@dataclass(frozen=True)
-class VerifyReport:
-    """`ok` when no problem was found; `checked` counts what was looked at."""
-
-    ok: bool
-    problems: tuple[str, ...]
-    checked: dict[str, int] = field(default_factory=dict)
-
-
-class _Problems:
-    """Problems grouped by kind: the first MAX_PER_KIND of each in full, the rest counted."""
-
-    def __init__(self):
-        self.listed: list[str] = []
-        self.counts: dict[str, int] = {}
-
-    def add(self, kind: str, message: str) -> None:
-        self.counts[kind] = self.counts.get(kind, 0) + 1
-        if self.counts[kind] <= MAX_PER_KIND:
-            self.listed.append(f"{kind}: {message}")
-
-    def report(self, checked: dict[str, int]) -> VerifyReport:
-        more = [f"{kind}: {n - MAX_PER_KIND} more" for kind, n in self.counts.items() if n > MAX_PER_KIND]
-        return VerifyReport(not self.counts, tuple(self.listed + more), dict(checked))
-
-
-def _unit_ranges(model: pin.Model) -> list[tuple[str, int, int]]:
-    """(joint name, first, end) of the coordinates that must form a unit vector (quaternions, cos/sin)."""
-    out = []
-    for j in range(1, model.njoints):
-        joint, kind = model.joints[j], model.joints[j].shortname()
-        offset = {
-            "JointModelFreeFlyer": (3, 7),
-            "JointModelSpherical": (0, 4),
-            "JointModelPlanar": (2, 4),
-        }.get(kind)
-        if offset is None and joint.nq == 2 and joint.nv == 1:
-            offset = (0, 2)
-        if offset is not None:
-            out.append((model.names[j], joint.idx_q + offset[0], joint.idx_q + offset[1]))
-    return out
-
-
-def _object_joints(scene: Scene) -> dict[str, list[int]]:
-    """Joint ids of every object model: by name prefix, or by its geometries' joints when unprefixed."""
-    model, out = scene.model, {}
-    for spec in scene.specs:
-        if spec.kind != "object":
-            continue
-        if spec.prefix:
-            joints = [j for j in range(1, model.njoints) if model.names[j].startswith(spec.prefix)]
-        else:
-            joints = sorted(
-                {
-                    g.parentJoint
-                    for g in scene.collision.geometryObjects
-                    if scene.geometry_owner.get(g.name) == spec.name and g.parentJoint > 0
-                }
-            )
-        out[spec.name] = joints
-    return out
 
 
 class _Verifier:
     """Checks segment after segment against the scene rebuilt from the plan's `scene` key."""
 
-    def __init__(self, scene: Scene, problems: _Problems):
+    def __init__(self, scene: Scene, problems: Problems):
         self.scene, self.problems = scene, problems
         self.model, self.geom = scene.model, scene.collision
         self.data = self.model.createData()
-        self.units = _unit_ranges(self.model)
-        self.objects = _object_joints(scene)
+        self.units = unit_ranges(self.model)
+        self.objects = object_joints(scene)
         self.v_joint = [""] * self.model.nv  # tangent index -> joint name
         self.q_joint = [""] * self.model.nq  # configuration index -> joint name
         for name, idx_q, nq, idx_v in scene.joints():
@@ -304,7 +240,7 @@ def _joint_text(joints: list[dict]) -> str:
     return "[" + ", ".join(f"{j['name']}({j['nq']})" for j in joints) + "]"
 
 
-def _scene(data: dict, problems: _Problems) -> Scene | None:
+def _scene(data: dict, problems: Problems) -> Scene | None:
     try:
         scene_data = data["scene"]
         specs = [ModelSpec.from_json(m) for m in scene_data["models"]]
@@ -316,7 +252,7 @@ def _scene(data: dict, problems: _Problems) -> Scene | None:
 
 def verify_plan(data: dict) -> VerifyReport:
     """Every problem of the plan `data` (as read_plan returns it), the first few of each kind."""
-    problems = _Problems()
+    problems = Problems()
     if data.get("format") != FORMAT:
         problems.add("format", f"format is {data.get('format')!r}, expected {FORMAT!r}")
         return problems.report({})

@@ -1,8 +1,9 @@
 """Adaptive transition probabilities (the thesis' §8.2 future work): learn, per state, which transitions pay off.
 
-Each transition out of a state keeps how often it was tried, how often the extension reached its target and
-how often that opened a leaf nobody had explored. Its probability is the compiled one times a Laplace-smoothed
-reward rate, mixed with a floor so that no transition is ever starved."""
+Each transition out of a state keeps how often it was tried and the reward its extensions earned: reaching the
+transition's target counts 1/sqrt(1 + n), n the nodes the tree already has in the leaf reached, so opening a
+new leaf pays most and piling nodes into a crowded one little. Its probability is the compiled one times a
+Laplace-smoothed reward rate, mixed with a floor so that no transition is ever starved."""
 
 from __future__ import annotations
 
@@ -11,7 +12,6 @@ import numpy as np
 from .graph import ConstraintGraph
 
 FLOOR = 0.05  # [0, 1] share of the probability spread uniformly over a state's transitions
-NEW_LEAF_BONUS = 1.0  # reward for reaching a leaf not explored before, on top of 1 for reaching the target
 
 
 class AdaptiveProbabilities:
@@ -27,9 +27,11 @@ class AdaptiveProbabilities:
         p = p / p.sum() if p.sum() > 0 else np.full(len(p), 1.0 / len(p))
         return (1.0 - FLOOR) * p + FLOOR / len(p)
 
-    def record(self, state: str, index: int, reached: bool, new_leaf: bool) -> None:
+    def record(self, state: str, index: int, reached: bool, crowd: int) -> None:
+        """One extension along transition `index` out of `state`; `crowd`: nodes already in the leaf reached."""
         self.attempts[state][index] += 1.0
-        self.rewards[state][index] += float(reached) + NEW_LEAF_BONUS * float(new_leaf)
+        if reached:
+            self.rewards[state][index] += 1.0 / np.sqrt(1.0 + crowd)
 
     def snapshot(self) -> dict[str, dict[str, float]]:
         """The current probabilities by state and transition name (for the plan file's stats)."""

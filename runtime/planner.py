@@ -50,7 +50,7 @@ class Planner:
         self.robot_roots = [problem.scene.model.joints[problem.scene.joint_id(f"{s.prefix}root_joint")].idx_q
                             for s in problem.scene.specs if s.kind == "robot" and s.root_joint == "freeflyer"]
         self.adaptive = AdaptiveProbabilities(problem.graph) if settings.adaptive else None
-        self.seen_leaves: set[tuple] = set()
+        self.leaf_counts: tuple[dict, dict] = ({}, {})  # per tree: nodes per (state, leaf)
         self.counters = {"extensions": 0, "extension_failures": 0, "projection_failures": 0, "connections": 0}
 
     # -- the loop ----------------------------------------------------------------------------------------
@@ -94,7 +94,8 @@ class Planner:
                 if self.adaptive:
                     node = tree.nodes[new] if new is not None else None
                     reached = node is not None and node.state is transitions[k].target
-                    self.adaptive.record(state_name, k, reached, reached and self.last_leaf_new)
+                    crowd = self.leaf_counts[tree.index].get(node.leaf_id, 1) - 1 if reached else 0
+                    self.adaptive.record(state_name, k, reached, crowd)
                 if new is not None:
                     self.observer.on_extend(iteration, tree, new)
                     found = self._connect(tree, new)
@@ -108,7 +109,7 @@ class Planner:
         q = canonical(q.copy(), quaternion_slices(self.model))
         node = Node(q, state, self.steer.leaf_key(state, q), None, ())
         idx = tree.add(node)
-        self.seen_leaves.add(node.leaf_id)
+        self.leaf_counts[tree_index][node.leaf_id] = self.leaf_counts[tree_index].get(node.leaf_id, 0) + 1
         self.observer.on_extend(0, tree, idx)
         return idx
 
@@ -201,8 +202,8 @@ class Planner:
     def _add(self, tree: Tree, parent: int, q: np.ndarray, state, segments) -> int:
         node = Node(q, state, self.steer.leaf_key(state, q), parent, tuple(segments))
         idx = tree.add(node)
-        self.last_leaf_new = node.leaf_id not in self.seen_leaves
-        self.seen_leaves.add(node.leaf_id)
+        counts = self.leaf_counts[tree.index]
+        counts[node.leaf_id] = counts.get(node.leaf_id, 0) + 1
         return idx
 
     # -- connection ---------------------------------------------------------------------------------------

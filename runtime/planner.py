@@ -65,7 +65,7 @@ class Planner:
             if time.perf_counter() - t0 > self.settings.time_limit:
                 break
             iteration += 1
-            found = self._one_step(iteration)
+            found = self._one_step(iteration) or self._more_goal_roots(iteration)
             self.observer.on_iteration(iteration, self.trees)
         planning_time = time.perf_counter() - t0
         segments = self._solution(*found) if found else []
@@ -114,21 +114,39 @@ class Planner:
         return idx
 
     def _add_goal_roots(self) -> None:
+        """Goal configurations: the template when it is complete; otherwise the robot where it starts (when
+        that is valid at the goal: the robot comes back), then `goal_samples` drawn ones."""
         goal = self.problem.goal
         if goal.fully_specified:
             self._add_root(GOAL, goal.template.copy(), goal.state)
             return
-        cs = self.steer.constraint_set(goal.state.constraints + goal.state.leaf_constraints)
-        rhs = cs.rhs_from(goal.template)
+        self._goal_root(goal.template.copy())
         added = 0
         for _ in range(200 * self.settings.goal_samples):
+            if added == self.settings.goal_samples:
+                return
             q = np.where(goal.free, sample_configuration(self.model, self.rng), goal.template)
-            q = cs.project(np.where(goal.free, self._projection_start(goal.template, q), q), rhs)
-            if q is not None and self.checker.free(q, goal.state.allowed_contacts):
-                self._add_root(GOAL, q, goal.state)
-                added += 1
-                if added == self.settings.goal_samples:
-                    return
+            added += self._goal_root(np.where(goal.free, self._projection_start(goal.template, q), q))
+
+    def _goal_root(self, q: np.ndarray) -> bool:
+        """Project q on the goal state (its leaf read from the template) and add it if collision-free."""
+        goal = self.problem.goal
+        cs = self.steer.constraint_set(goal.state.constraints + goal.state.leaf_constraints)
+        q = cs.project(q, cs.rhs_from(goal.template))
+        if q is None or not self.checker.free(q, goal.state.allowed_contacts):
+            return False
+        self._add_root(GOAL, q, goal.state)
+        return True
+
+    def _more_goal_roots(self, iteration: int):
+        """A search that stalls may hold unlucky goal configurations: draw another every 50 iterations."""
+        goal = self.problem.goal
+        if goal.fully_specified or iteration % 50:
+            return None
+        q = np.where(goal.free, sample_configuration(self.model, self.rng), goal.template)
+        if self._goal_root(np.where(goal.free, self._projection_start(goal.template, q), q)):
+            return self._connect(self.trees[GOAL], len(self.trees[GOAL].nodes) - 1)
+        return None
 
     def _connect_roots(self):
         for j in range(len(self.trees[GOAL].nodes)):

@@ -37,7 +37,9 @@ def run(args) -> int:
             f"--iterations must be positive, not {args.iterations}", None, "e.g. --iterations 5000"
         )
     compiled = compile_task(str(spec)).with_settings(
-        seed=args.seed, time_limit=args.time_limit, max_iterations=args.iterations,
+        seed=args.seed,
+        time_limit=args.time_limit,
+        max_iterations=args.iterations,
         adaptive=True if args.adaptive else None,
     )
     out = Path(args.out) if args.out else _default_out(spec)

@@ -7,7 +7,9 @@ from leafwise.runtime.graph import ConstraintGraph
 
 def render_text(graph: ConstraintGraph) -> str:
     """States (main first) with their constraints, then the transitions out of each main state."""
-    lines = [f"states ({len(graph.main_states())} main, {len(graph.states) - len(graph.main_states())} waypoints):"]
+    lines = [
+        f"states ({len(graph.main_states())} main, {len(graph.states) - len(graph.main_states())} waypoints):"
+    ]
     for s in graph.states:
         tag = "waypoint" if s.waypoint else f"priority {s.priority}"
         lines.append(f"  {s.name}  [{tag}]")

@@ -69,8 +69,12 @@ def _args(argv: list[str]) -> argparse.Namespace:
         argv = ["run", *argv]
     args = _parser().parse_args(argv)
     if args.command is None:
-        raise CompileError("nothing to do", None, "usage: plan SPEC.task [--seed N] [--out PLAN] "
-                           "[--rrd REC] [--time-limit S] [--quiet]; or plan check|graph|verify|sweep ...")
+        raise CompileError(
+            "nothing to do",
+            None,
+            "usage: plan SPEC.task [--seed N] [--out PLAN] "
+            "[--rrd REC] [--time-limit S] [--quiet]; or plan check|graph|verify|sweep ...",
+        )
     return args
 
 
@@ -96,7 +100,9 @@ def main(argv: list[str] | None = None) -> int:
 def _spec_path(text: str) -> Path:
     path = Path(text)
     if not path.is_file():
-        raise CompileError(f"no such file: {text}", None, "give the path of a .task file, e.g. specs/door.task")
+        raise CompileError(
+            f"no such file: {text}", None, "give the path of a .task file, e.g. specs/door.task"
+        )
     return path
 
 

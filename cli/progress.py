@@ -24,7 +24,9 @@ class Progress(Observer):
             return
         self._last = now
         sizes = " + ".join(str(len(t.nodes)) for t in trees)
-        self.stream.write(f"\r  planning: {now - self._t0:6.1f} s  iteration {iteration:6d}  nodes {sizes}   ")
+        self.stream.write(
+            f"\r  planning: {now - self._t0:6.1f} s  iteration {iteration:6d}  nodes {sizes}   "
+        )
         self.stream.flush()
 
     def on_finish(self, result) -> None:

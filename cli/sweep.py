@@ -18,19 +18,34 @@ EXIT_DONE, EXIT_RUN_ERRORS = 0, 1
 
 def add_parser(sub) -> None:
     """The `sweep` subcommand's arguments, on the subparsers `sub` of `plan`."""
-    p = sub.add_parser("sweep", help="plan over a grid of transition probabilities × seeds (thesis §7.3)",
-                       allow_abbrev=False)  # `--seed 3` is a mistake, not `--seeds 3`
+    p = sub.add_parser(
+        "sweep", help="plan over a grid of transition probabilities × seeds (thesis §7.3)", allow_abbrev=False
+    )  # `--seed 3` is a mistake, not `--seeds 3`
     p.add_argument("spec", help="the .task file")
-    p.add_argument("--values", default=",".join(f"{v:g}" for v in DEFAULT_VALUES),
-                   help="the values of P(H→NH) and of P(NH→H), comma-separated, in (0, 1) "
-                   "(default: %(default)s)")
+    p.add_argument(
+        "--values",
+        default=",".join(f"{v:g}" for v in DEFAULT_VALUES),
+        help="the values of P(H→NH) and of P(NH→H), comma-separated, in (0, 1) (default: %(default)s)",
+    )
     p.add_argument("--seeds", type=int, default=20, help="runs per grid point, seeds 1..N (default: 20)")
-    p.add_argument("--time-limit", type=float, default=60.0, metavar="SECONDS",
-                   help="planning time limit of each run (default: 60)")
-    p.add_argument("--adaptive", action="store_true",
-                   help="add a series in adaptive mode, the spec's probabilities as priors")
-    p.add_argument("--out", metavar="DIR", help="where runs.csv, report.md and the plots go "
-                   "(default: ./<spec>.sweep/); a sweep interrupted there resumes")
+    p.add_argument(
+        "--time-limit",
+        type=float,
+        default=60.0,
+        metavar="SECONDS",
+        help="planning time limit of each run (default: 60)",
+    )
+    p.add_argument(
+        "--adaptive",
+        action="store_true",
+        help="add a series in adaptive mode, the spec's probabilities as priors",
+    )
+    p.add_argument(
+        "--out",
+        metavar="DIR",
+        help="where runs.csv, report.md and the plots go "
+        "(default: ./<spec>.sweep/); a sweep interrupted there resumes",
+    )
     p.add_argument("--jobs", type=int, help="local worker processes (default: the number of CPUs)")
     p.add_argument("--cluster", metavar="tcp://HOST:PORT", help="run on this Dask scheduler instead")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
@@ -59,17 +74,22 @@ def config(args) -> SweepConfig:
     if args.seeds < 1:
         raise CompileError(f"--seeds must be at least 1, not {args.seeds}", None, "e.g. --seeds 20")
     if not args.time_limit > 0:
-        raise CompileError(f"--time-limit must be positive, not {args.time_limit:g}", None,
-                           "e.g. --time-limit 60")
+        raise CompileError(
+            f"--time-limit must be positive, not {args.time_limit:g}", None, "e.g. --time-limit 60"
+        )
     jobs = (os.cpu_count() or 1) if args.jobs is None else args.jobs
     if jobs < 1:
         raise CompileError(f"--jobs must be at least 1, not {jobs}", None, "e.g. --jobs 4")
     if args.cluster is not None and "://" not in args.cluster:
-        raise CompileError(f"--cluster wants a scheduler address, not {args.cluster!r}", None,
-                           "e.g. --cluster tcp://127.0.0.1:8786")
+        raise CompileError(
+            f"--cluster wants a scheduler address, not {args.cluster!r}",
+            None,
+            "e.g. --cluster tcp://127.0.0.1:8786",
+        )
     out = Path(args.out) if args.out else Path.cwd() / f"{spec.stem}.sweep"
-    return SweepConfig(spec, _values(args.values), args.seeds, args.time_limit, args.adaptive, out, jobs,
-                       args.cluster)
+    return SweepConfig(
+        spec, _values(args.values), args.seeds, args.time_limit, args.adaptive, out, jobs, args.cluster
+    )
 
 
 def _values(text: str) -> tuple[float, ...]:
@@ -133,11 +153,16 @@ def _check_resumable(rows: list[dict], cfg: SweepConfig) -> None:
     hint = f"resume with the same spec and --time-limit, or give another --out than {cfg.out}"
     for r in rows:
         if Path(r["spec"]).name != cfg.spec.name:
-            raise CompileError(f"{cfg.out / 'runs.csv'} holds runs of {r['spec']}, not {cfg.spec}", None,
-                               hint)
+            raise CompileError(
+                f"{cfg.out / 'runs.csv'} holds runs of {r['spec']}, not {cfg.spec}", None, hint
+            )
         if not math.isclose(float(r["time_limit_s"]), cfg.time_limit):
-            raise CompileError(f"{cfg.out / 'runs.csv'} holds runs with --time-limit {r['time_limit_s']}, "
-                               f"not {cfg.time_limit:g}", None, hint)
+            raise CompileError(
+                f"{cfg.out / 'runs.csv'} holds runs with --time-limit {r['time_limit_s']}, "
+                f"not {cfg.time_limit:g}",
+                None,
+                hint,
+            )
 
 
 class Progress:
@@ -175,8 +200,10 @@ class Progress:
         ran = self.done - self.before
         eta = (now - self._t0) / ran * (self.total - self.done) if ran else math.nan
         errors = f"  {self.errors} errors" if self.errors else ""
-        self.stream.write(f"\r  sweep: {self.done}/{self.total} runs  {self.timeouts} timeouts{errors}  "
-                          f"ETA {_duration(eta)}   ")
+        self.stream.write(
+            f"\r  sweep: {self.done}/{self.total} runs  {self.timeouts} timeouts{errors}  "
+            f"ETA {_duration(eta)}   "
+        )
         self.stream.flush()
 
 
@@ -186,7 +213,6 @@ def _duration(seconds: float) -> str:
     minutes, s = divmod(int(round(seconds)), 60)
     hours, m = divmod(minutes, 60)
     return f"{hours} h {m:02d} min" if hours else f"{m} min {s:02d} s" if m else f"{s} s"
-
 
 
 # -- the report ----------------------------------------------------------------------------------------------
@@ -202,22 +228,28 @@ def write_outputs(cfg: SweepConfig, cells: dict, say) -> None:
     except ImportError:
         say("no plots: matplotlib is not installed (pip install 'leafwise[sweep]')")
         return
-    written = write_plots(cells, cfg.values, cfg.out, f"{cfg.spec.name}, {cfg.seeds} seeds, "
-                          f"time limit {cfg.time_limit:g} s")
+    written = write_plots(
+        cells, cfg.values, cfg.out, f"{cfg.spec.name}, {cfg.seeds} seeds, time limit {cfg.time_limit:g} s"
+    )
     say("plots: " + ", ".join(str(p) for p in written))
 
 
 def report_text(cfg: SweepConfig, cells: dict) -> str:
     n = len(cfg.values)
     series = ", and an adaptive series (the spec's probabilities as priors)" if cfg.adaptive else ""
-    lines = [f"# Sweep of {cfg.spec.name}", "",
-             f"{n} × {n} grid of P(H→NH) × P(NH→H), seeds 1..{cfg.seeds}, "
-             f"time limit {cfg.time_limit:g} s{series}.",
-             "A timeout is a run that found no plan within the time limit. Times to solve are over solved",
-             "runs; nodes (N_T), e_distri = Var(n_i / N_T) and e_foliation = N_f / N_T are means over runs",
-             "without error.", "",
-             "| P(H→NH) | P(NH→H) | runs | timeouts | errors | mean time [s] | median time [s] | mean nodes "
-             "| mean e_distri | mean e_foliation |", "|" + "---|" * 10]
+    lines = [
+        f"# Sweep of {cfg.spec.name}",
+        "",
+        f"{n} × {n} grid of P(H→NH) × P(NH→H), seeds 1..{cfg.seeds}, "
+        f"time limit {cfg.time_limit:g} s{series}.",
+        "A timeout is a run that found no plan within the time limit. Times to solve are over solved",
+        "runs; nodes (N_T), e_distri = Var(n_i / N_T) and e_foliation = N_f / N_T are means over runs",
+        "without error.",
+        "",
+        "| P(H→NH) | P(NH→H) | runs | timeouts | errors | mean time [s] | median time [s] | mean nodes "
+        "| mean e_distri | mean e_foliation |",
+        "|" + "---|" * 10,
+    ]
     keys = [(label(a), label(b)) for a in cfg.values for b in cfg.values]
     keys += [(ADAPTIVE, ADAPTIVE)] * cfg.adaptive
     lines += [_table_row(cells[k]) for k in keys if k in cells]
@@ -225,15 +257,19 @@ def report_text(cfg: SweepConfig, cells: dict) -> str:
 
 
 def _table_row(c) -> str:
-    return (f"| {c.p_h_nh} | {c.p_nh_h} | {c.runs} | {c.timeout_rate:.0%} | {c.errors} | {c.mean_time:.2f} | "
-            f"{c.median_time:.2f} | {c.mean_nodes:.0f} | {c.mean_e_distri:.4f} | {c.mean_e_foliation:.4f} |")
+    return (
+        f"| {c.p_h_nh} | {c.p_nh_h} | {c.runs} | {c.timeout_rate:.0%} | {c.errors} | {c.mean_time:.2f} | "
+        f"{c.median_time:.2f} | {c.mean_nodes:.0f} | {c.mean_e_distri:.4f} | {c.mean_e_foliation:.4f} |"
+    )
 
 
 def _rank(c) -> tuple[float, float]:
     """Fewest timeouts first, then the lowest median time to solve; a point without data ranks last."""
     inf = math.inf
-    return (inf if math.isnan(c.timeout_rate) else c.timeout_rate,
-            inf if math.isnan(c.median_time) else c.median_time)
+    return (
+        inf if math.isnan(c.timeout_rate) else c.timeout_rate,
+        inf if math.isnan(c.median_time) else c.median_time,
+    )
 
 
 def _verdict(cells: dict) -> list[str]:
@@ -241,14 +277,18 @@ def _verdict(cells: dict) -> list[str]:
     if not fixed:
         return ["No run finished yet."]
     best, worst = fixed[0], fixed[-1]
-    lines = [f"Best: P(H→NH) = {best.p_h_nh}, P(NH→H) = {best.p_nh_h}: {best.timeout_rate:.0%} timeouts, "
-             f"median time to solve {best.median_time:.2f} s.",
-             f"Worst: P(H→NH) = {worst.p_h_nh}, P(NH→H) = {worst.p_nh_h}: {worst.timeout_rate:.0%} timeouts, "
-             f"median {worst.median_time:.2f} s {_versus(worst, best)}."]
+    lines = [
+        f"Best: P(H→NH) = {best.p_h_nh}, P(NH→H) = {best.p_nh_h}: {best.timeout_rate:.0%} timeouts, "
+        f"median time to solve {best.median_time:.2f} s.",
+        f"Worst: P(H→NH) = {worst.p_h_nh}, P(NH→H) = {worst.p_nh_h}: {worst.timeout_rate:.0%} timeouts, "
+        f"median {worst.median_time:.2f} s {_versus(worst, best)}.",
+    ]
     adaptive = cells.get((ADAPTIVE, ADAPTIVE))
     if adaptive is not None:
-        lines.append(f"Adaptive: {adaptive.timeout_rate:.0%} timeouts, median {adaptive.median_time:.2f} s "
-                     f"{_versus(adaptive, best)}.")
+        lines.append(
+            f"Adaptive: {adaptive.timeout_rate:.0%} timeouts, median {adaptive.median_time:.2f} s "
+            f"{_versus(adaptive, best)}."
+        )
     return lines
 
 

@@ -121,6 +121,7 @@ def _distributed():
         from distributed import Client, as_completed
         from distributed.scheduler import KilledWorker
     except ImportError as err:
-        raise CompileError("--cluster needs dask[distributed], which is not installed", None,
-                           "pip install 'leafwise[sweep]'") from err
+        raise CompileError(
+            "--cluster needs dask[distributed], which is not installed", None, "pip install 'leafwise[sweep]'"
+        ) from err
     return Client, as_completed, KilledWorker

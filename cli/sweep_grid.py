@@ -42,8 +42,14 @@ class RunTask:
     def row(self, stats: dict | None = None, solved: bool = False, error: str = "") -> dict:
         """The runs.csv row of this run: its statistics, or empty ones and the error that stopped it."""
         stats = stats or {}
-        out = {"spec": self.spec, "p_h_nh": self.key[0], "p_nh_h": self.key[1], "seed": self.seed,
-               "time_limit_s": f"{self.time_limit:g}", "solved": "true" if solved else "false"}
+        out = {
+            "spec": self.spec,
+            "p_h_nh": self.key[0],
+            "p_nh_h": self.key[1],
+            "seed": self.seed,
+            "time_limit_s": f"{self.time_limit:g}",
+            "solved": "true" if solved else "false",
+        }
         out.update({name: stats.get(name, "") for name in STATS})
         out["error"] = " ".join(error.split())  # one line
         return out
@@ -86,10 +92,18 @@ def run_task(task: RunTask) -> dict:
 
         compiled = _compiled(task.spec)
         if not task.adaptive:
-            compiled = with_kind_weights(compiled, {"release": task.p_h_nh, "transfer": 1.0 - task.p_h_nh,
-                                                    "grasp": task.p_nh_h, "transit": 1.0 - task.p_nh_h})
-        settings = replace(compiled.settings, seed=task.seed, time_limit=task.time_limit,
-                           adaptive=task.adaptive)
+            compiled = with_kind_weights(
+                compiled,
+                {
+                    "release": task.p_h_nh,
+                    "transfer": 1.0 - task.p_h_nh,
+                    "grasp": task.p_nh_h,
+                    "transit": 1.0 - task.p_nh_h,
+                },
+            )
+        settings = replace(
+            compiled.settings, seed=task.seed, time_limit=task.time_limit, adaptive=task.adaptive
+        )
         result = Planner(compiled.problem, settings).solve()
         return task.row(result.stats, result.solved)
     except Exception as err:  # noqa: BLE001 -- a run's failure is data: recorded in its row
@@ -116,8 +130,9 @@ class RunsFile:
             return []
         with open(self.path, newline="", encoding="utf-8") as f:
             rows = list(csv.DictReader(f))
-        return [r for r in rows if None not in r and all(r.get(c) is not None for c in COLUMNS)
-                and _parses(r)]
+        return [
+            r for r in rows if None not in r and all(r.get(c) is not None for c in COLUMNS) and _parses(r)
+        ]
 
     def open(self) -> RunsFile:
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -196,7 +211,15 @@ def _cell(key: tuple[str, str], rows: list[dict]) -> Cell:
         values = [float(r[column]) for r in among if r[column] not in ("", None)]
         return statistics.fmean(values) if values else math.nan
 
-    return Cell(key[0], key[1], len(rows), sum(r["solved"] != "true" for r in ran), len(rows) - len(ran),
-                statistics.fmean(times) if times else math.nan,
-                statistics.median(times) if times else math.nan,
-                mean("nodes"), mean("e_distri"), mean("e_foliation"))
+    return Cell(
+        key[0],
+        key[1],
+        len(rows),
+        sum(r["solved"] != "true" for r in ran),
+        len(rows) - len(ran),
+        statistics.fmean(times) if times else math.nan,
+        statistics.median(times) if times else math.nan,
+        mean("nodes"),
+        mean("e_distri"),
+        mean("e_foliation"),
+    )

@@ -19,14 +19,42 @@ from .sweep_grid import ADAPTIVE, label  # noqa: E402
 # file, Cell attribute, title, colour-bar label, number format, colour map, colour range (None: the data's)
 FIGURES = (
     ("timeouts.png", "timeout_rate", "Timeout ratio", "timeouts / runs [1]", "{:.0%}", "Reds", (0.0, 1.0)),
-    ("nodes.png", "mean_nodes", "Mean number of nodes N_T", "nodes in both trees [count]", "{:.0f}", "Blues",
-     None),
-    ("e_distri.png", "mean_e_distri", "Mean e_distri = Var(n_i / N_T)", "variance of the distribution [1]",
-     "{:.3g}", "Purples", None),
-    ("e_foliation.png", "mean_e_foliation", "Mean e_foliation = N_f / N_T", "leaves explored per node [1]",
-     "{:.3g}", "Greens", None),
-    ("time.png", "mean_time", "Mean time to solve (solved runs)", "planning time [s]", "{:.2f}", "Oranges",
-     None),
+    (
+        "nodes.png",
+        "mean_nodes",
+        "Mean number of nodes N_T",
+        "nodes in both trees [count]",
+        "{:.0f}",
+        "Blues",
+        None,
+    ),
+    (
+        "e_distri.png",
+        "mean_e_distri",
+        "Mean e_distri = Var(n_i / N_T)",
+        "variance of the distribution [1]",
+        "{:.3g}",
+        "Purples",
+        None,
+    ),
+    (
+        "e_foliation.png",
+        "mean_e_foliation",
+        "Mean e_foliation = N_f / N_T",
+        "leaves explored per node [1]",
+        "{:.3g}",
+        "Greens",
+        None,
+    ),
+    (
+        "time.png",
+        "mean_time",
+        "Mean time to solve (solved runs)",
+        "planning time [s]",
+        "{:.2f}",
+        "Oranges",
+        None,
+    ),
 )
 
 
@@ -58,12 +86,14 @@ def _matrix(cells: dict, values, attr: str) -> np.ndarray:
 
 def _heat_map(grid: np.ndarray, values, title: str, unit: str, fmt: str, cmap: str, limits):
     n = len(values)
-    fig, ax = plt.subplots(figsize=(max(6.4, 2.4 + 0.8 * n), max(5.0, 1.8 + 0.7 * n)), dpi=100,
-                           layout="constrained")
+    fig, ax = plt.subplots(
+        figsize=(max(6.4, 2.4 + 0.8 * n), max(5.0, 1.8 + 0.7 * n)), dpi=100, layout="constrained"
+    )
     colours = plt.get_cmap(cmap).with_extremes(bad="0.85")  # grey: grid points without data
     vmin, vmax = limits or (None, None)
-    image = ax.imshow(np.ma.masked_invalid(grid), origin="lower", cmap=colours, aspect="auto", vmin=vmin,
-                      vmax=vmax)
+    image = ax.imshow(
+        np.ma.masked_invalid(grid), origin="lower", cmap=colours, aspect="auto", vmin=vmin, vmax=vmax
+    )
     ticks = [f"{v:g}" for v in values]
     ax.set_xticks(range(n), ticks)
     ax.set_yticks(range(n), ticks)

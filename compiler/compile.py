@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
+
 from leafwise.runtime.collision import CollisionChecker
 from leafwise.runtime.graph import ConstraintGraph
 from leafwise.runtime.problem import Goal, PlannerSettings, Problem

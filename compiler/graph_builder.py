@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from itertools import chain, product
 
-from leafwise.runtime.graph import ConstraintGraph, Edge, Grasp, State, Transition
+from leafwise.runtime.graph import ConstraintGraph, Edge, State, Transition
 from leafwise.runtime.scene import Scene
 
 from .errors import CompileError, names_hint
@@ -104,8 +104,14 @@ class GraphBuilder:
 
     def main_state(self, m: Mode) -> State:
         grasps = tuple(self.factory.grasp_record(g, h) for g, h in m.grasps)
-        return State(state_name(m.grasps, m.rests, self.several), self.fixed(m), self.leaf(m), grasps,
-                     priority=len(m.grasps), allowed_contacts=self.contacts(m))
+        return State(
+            state_name(m.grasps, m.rests, self.several),
+            self.fixed(m),
+            self.leaf(m),
+            grasps,
+            priority=len(m.grasps),
+            allowed_contacts=self.contacts(m),
+        )
 
     # -- edges ---------------------------------------------------------------------------------------------
     def path(self, m: Mode) -> tuple:
@@ -133,17 +139,42 @@ class GraphBuilder:
         surface = next((s for o, s in a.rests if o == obj), None)  # None: held already, or articulated
         ca, cb, both = sa.allowed_contacts, sb.allowed_contacts, sa.allowed_contacts | sb.allowed_contacts
         pa, pb = self.path(a), self.path(b)
-        pre = State(f"{g} pregrasps {h} | {sa.name}", self.fixed(a) + (self.factory.pregrasp(g, h),),
-                    self.leaf(a), sa.grasps, -1, True, ca)
+        pre = State(
+            f"{g} pregrasps {h} | {sa.name}",
+            self.fixed(a) + (self.factory.pregrasp(g, h),),
+            self.leaf(a),
+            sa.grasps,
+            -1,
+            True,
+            ca,
+        )
         # (target state, path constraints, allowed contacts, grasps kept, forward word, backward word)
         if surface is not None:
-            inter = State(f"{g} grasps {h} at rest | {sa.name}", self.fixed(a) + (self.factory.grasp(g, h),),
-                          self.leaf(a), sa.grasps, -1, True, both)
-            lifted = State(f"{g} lifts {h} | {sa.name}", self.fixed(b) + (self.factory.preplacement(obj, surface),),
-                           self.leaf(b), sb.grasps, -1, True, both)
+            inter = State(
+                f"{g} grasps {h} at rest | {sa.name}",
+                self.fixed(a) + (self.factory.grasp(g, h),),
+                self.leaf(a),
+                sa.grasps,
+                -1,
+                True,
+                both,
+            )
+            lifted = State(
+                f"{g} lifts {h} | {sa.name}",
+                self.fixed(b) + (self.factory.preplacement(obj, surface),),
+                self.leaf(b),
+                sb.grasps,
+                -1,
+                True,
+                both,
+            )
             vertical = pb + (self.factory.placement_complement(obj, surface),)  # the lift keeps x, y, yaw
-            steps = [(pre, pa, ca, sa.grasps, "", "retreat"), (inter, pa, both, sa.grasps, "grasp", "open"),
-                     (lifted, vertical, both, sb.grasps, "lift", "place"), (sb, pb, cb, sb.grasps, "hold", "")]
+            steps = [
+                (pre, pa, ca, sa.grasps, "", "retreat"),
+                (inter, pa, both, sa.grasps, "grasp", "open"),
+                (lifted, vertical, both, sb.grasps, "lift", "place"),
+                (sb, pb, cb, sb.grasps, "hold", ""),
+            ]
         else:
             steps = [(pre, pa, ca, sa.grasps, "", "retreat"), (sb, pa, both, sa.grasps, "grasp", "")]
         self.waypoints += [st for st, *_ in steps[:-1]]
@@ -152,10 +183,14 @@ class GraphBuilder:
         fwd = [f"{grasp_name} | {w}" if w else grasp_name for *_, w, _ in steps]
         back = [f"{release_name} | {w}" if w else release_name for *_, w in steps]
         sources = [sa] + [st for st, *_ in steps[:-1]]
-        forward = [Edge(fwd[k], "grasp", sources[k], st, p, gr, c, reverse=back[k])
-                   for k, (st, p, c, gr, _, _) in enumerate(steps)]
-        backward = [Edge(back[k], "release", st, sources[k], p, gr, c, reverse=fwd[k])
-                    for k, (st, p, c, gr, _, _) in reversed(list(enumerate(steps)))]
+        forward = [
+            Edge(fwd[k], "grasp", sources[k], st, p, gr, c, reverse=back[k])
+            for k, (st, p, c, gr, _, _) in enumerate(steps)
+        ]
+        backward = [
+            Edge(back[k], "release", st, sources[k], p, gr, c, reverse=fwd[k])
+            for k, (st, p, c, gr, _, _) in reversed(list(enumerate(steps)))
+        ]
         self.edges += forward + backward
         self.transitions.setdefault(sa.name, []).append((forward, grasp_name, "grasp"))
         self.transitions.setdefault(sb.name, []).append((backward, release_name, "release"))

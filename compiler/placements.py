@@ -115,8 +115,9 @@ def objects(task: st.TaskFile, cat, scene, scene_span) -> tuple[ObjectInfo, ...]
                 item_on.span,
                 f"add a `contacts:` polygon to {item.path.name}",
             )
-        names = [item_on.surface] + [g.surface for g in task.goal
-                                     if isinstance(g, st.OnSurface) and g.object.text == name]
+        names = [item_on.surface] + [
+            g.surface for g in task.goal if isinstance(g, st.OnSurface) and g.object.text == name
+        ]
         found: dict[str, SurfaceInfo] = {}
         for n in names:
             found.setdefault(n.text, surface(cat, n, name))

@@ -38,22 +38,38 @@ class ProjectorFactory:
     # -- grasps --------------------------------------------------------------------------------------------
     def grasp(self, g: str, h: str) -> RelativePose:
         handle = self.handles[h]
-        return self._once(("grasp", g, h), lambda: RelativePose(
-            f"grasp {g}/{h}", *self._frames(g, h), self._shift(h, handle.offset), handle.mask))
+        return self._once(
+            ("grasp", g, h),
+            lambda: RelativePose(
+                f"grasp {g}/{h}", *self._frames(g, h), self._shift(h, handle.offset), handle.mask
+            ),
+        )
 
     def grasp_complement(self, g: str, h: str) -> RelativePose | None:
         handle = self.handles[h]
         if all(handle.mask):
             return None
         free = [not m for m in handle.mask]
-        return self._once(("grasp complement", g, h), lambda: RelativePose(
-            f"grasp complement {g}/{h}", *self._frames(g, h), self._shift(h, handle.offset), free, leaf=True))
+        return self._once(
+            ("grasp complement", g, h),
+            lambda: RelativePose(
+                f"grasp complement {g}/{h}",
+                *self._frames(g, h),
+                self._shift(h, handle.offset),
+                free,
+                leaf=True,
+            ),
+        )
 
     def pregrasp(self, g: str, h: str) -> RelativePose:
         handle = self.handles[h]
         distance = handle.offset + handle.clearance + self.grippers[g].clearance
-        return self._once(("pregrasp", g, h), lambda: RelativePose(
-            f"pregrasp {g}/{h}", *self._frames(g, h), self._shift(h, distance), (True,) * 6))
+        return self._once(
+            ("pregrasp", g, h),
+            lambda: RelativePose(
+                f"pregrasp {g}/{h}", *self._frames(g, h), self._shift(h, distance), (True,) * 6
+            ),
+        )
 
     def grasp_contacts(self, g: str, h: str) -> set[tuple[str, str]]:
         gripper, obj = self.grippers[g], self.objects[self.handles[h].object]
@@ -62,8 +78,16 @@ class ProjectorFactory:
     def grasp_record(self, g: str, h: str) -> Grasp:
         gripper, handle = self.grippers[g], self.handles[h]
         handle_pose = pin.XYZQUATToSE3(np.asarray(handle.pose)) * self._shift(h, handle.offset).inverse()
-        return Grasp(g, h, gripper.parent_frame, gripper.pose, handle.parent_frame,
-                     tuple(float(v) for v in pin.SE3ToXYZQUAT(handle_pose)), handle.mask, handle.object)
+        return Grasp(
+            g,
+            h,
+            gripper.parent_frame,
+            gripper.pose,
+            handle.parent_frame,
+            tuple(float(v) for v in pin.SE3ToXYZQUAT(handle_pose)),
+            handle.mask,
+            handle.object,
+        )
 
     # -- placements ----------------------------------------------------------------------------------------
     def _surface_frames(self, o: str, s: str) -> tuple[int, int]:
@@ -75,17 +99,30 @@ class ProjectorFactory:
         return o if len(self.objects[o].surfaces) == 1 else f"{o} on {s}"
 
     def placement(self, o: str, s: str) -> Placement:
-        return self._once(("placement", o, s), lambda: Placement(
-            f"placement {self._label(o, s)}", *self._surface_frames(o, s), False))
+        return self._once(
+            ("placement", o, s),
+            lambda: Placement(f"placement {self._label(o, s)}", *self._surface_frames(o, s), False),
+        )
 
     def preplacement(self, o: str, s: str) -> Placement:
         height = max((h.clearance for h in self.handles.values() if h.object == o), default=0.05)
-        return self._once(("preplacement", o, s), lambda: Placement(
-            f"preplacement {self._label(o, s)}", *self._surface_frames(o, s), False, rhs=(height, 0.0, 0.0)))
+        return self._once(
+            ("preplacement", o, s),
+            lambda: Placement(
+                f"preplacement {self._label(o, s)}",
+                *self._surface_frames(o, s),
+                False,
+                rhs=(height, 0.0, 0.0),
+            ),
+        )
 
     def placement_complement(self, o: str, s: str) -> PlacementComplement:
-        return self._once(("placement complement", o, s), lambda: PlacementComplement(
-            f"placement complement {self._label(o, s)}", *self._surface_frames(o, s)))
+        return self._once(
+            ("placement complement", o, s),
+            lambda: PlacementComplement(
+                f"placement complement {self._label(o, s)}", *self._surface_frames(o, s)
+            ),
+        )
 
     def rest_contacts(self, o: str, s: str) -> set[tuple[str, str]]:
         obj = self.objects[o]
@@ -94,5 +131,7 @@ class ProjectorFactory:
     # -- articulated objects -------------------------------------------------------------------------------
     def locked_joints(self, o: str) -> tuple[LockedJoint, ...]:
         model = self.scene.model
-        return tuple(self._once(("locked", j), lambda j=j: LockedJoint(f"locked {j}", model, self.scene.joint_id(j)))
-                     for j in self.objects[o].joints)
+        return tuple(
+            self._once(("locked", j), lambda j=j: LockedJoint(f"locked {j}", model, self.scene.joint_id(j)))
+            for j in self.objects[o].joints
+        )

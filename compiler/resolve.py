@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
+
 from leafwise.runtime.scene import FrameSpec, ModelSpec, Scene
 
 from . import syntax as st
@@ -15,8 +16,8 @@ from .errors import CompileError, Span
 from .packages import package_dirs
 from .placements import objects, placements
 from .resolve_scene import ConfigurationBuilder
-from .robot_constraints import global_constraints
 from .resolved import GripperInfo, HandleInfo, ResolvedTask, SurfaceInfo
+from .robot_constraints import global_constraints
 from .rules import graph_spec
 from .settings import planner_settings
 

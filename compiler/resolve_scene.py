@@ -161,11 +161,16 @@ class ConfigurationBuilder:
     def _bound_roots(self, q: np.ndarray) -> None:
         """Free-flying objects and mobile robot bases move inside the workspace around surfaces and robots."""
         pin.framesForwardKinematics(self.model, self.data, q)
-        points = [self.data.oMf[self.scene.frame_id(s.frame)].act(np.array([x, y, 0.0]))
-                  for s in self.cat.surfaces.values() for x, y in s.polygon]  # every surface's corners
+        points = [
+            self.data.oMf[self.scene.frame_id(s.frame)].act(np.array([x, y, 0.0]))
+            for s in self.cat.surfaces.values()
+            for x, y in s.polygon
+        ]  # every surface's corners
         points += [np.asarray(s.placement[:3]) for s in self.scene.specs if s.kind == "robot"]
         for _, j, kind in self._moving_roots():  # where mobile bases and free-flying objects start
-            points.append(q[j.idx_q : j.idx_q + 3] if kind == "freeflyer" else np.append(q[j.idx_q : j.idx_q + 2], 0.0))
+            points.append(
+                q[j.idx_q : j.idx_q + 3] if kind == "freeflyer" else np.append(q[j.idx_q : j.idx_q + 2], 0.0)
+            )
         lo = np.min(points, axis=0) - WORKSPACE_MARGIN
         hi = np.max(points, axis=0) + WORKSPACE_MARGIN
         lower, upper = self.model.lowerPositionLimit.copy(), self.model.upperPositionLimit.copy()
@@ -180,8 +185,13 @@ class ConfigurationBuilder:
         out = []
         for spec in self.scene.specs:
             if spec.root_joint != "fixed":
-                out.append((spec.name, self.model.joints[self.scene.joint_id(f"{spec.prefix}root_joint")],
-                            spec.root_joint))
+                out.append(
+                    (
+                        spec.name,
+                        self.model.joints[self.scene.joint_id(f"{spec.prefix}root_joint")],
+                        spec.root_joint,
+                    )
+                )
         return out
 
     def _place_robots(self, q: np.ndarray) -> None:
@@ -195,7 +205,12 @@ class ConfigurationBuilder:
                     q[j.idx_q : j.idx_q + 7] = pin.SE3ToXYZQUAT(pose)
                 else:
                     yaw = float(np.arctan2(pose.rotation[1, 0], pose.rotation[0, 0]))
-                    q[j.idx_q : j.idx_q + 4] = (pose.translation[0], pose.translation[1], np.cos(yaw), np.sin(yaw))
+                    q[j.idx_q : j.idx_q + 4] = (
+                        pose.translation[0],
+                        pose.translation[1],
+                        np.cos(yaw),
+                        np.sin(yaw),
+                    )
 
     # -- the two configurations ----------------------------------------------------------------------------
     def _apply(self, q: np.ndarray, items) -> list[int]:

@@ -10,7 +10,6 @@ from leafwise.runtime.constraints import CenterOfMass, Constraint, Kinematics, L
 from .affordances import Robot
 from .errors import CompileError, names_hint
 
-
 LEVEL_ROWS = {"z", "rx", "ry"}  # a pose in the world on these rows only: a Level constraint
 
 
@@ -19,8 +18,9 @@ def _frame(scene, loaded, robot: str, name: str, key: tuple) -> int:
         return 0
     frames = [f.name[len(robot) + 1 :] for f in scene.model.frames if f.name.startswith(f"{robot}/")]
     if name not in frames:
-        raise CompileError(f"robot {robot!r} has no frame {name!r}", loaded.span(*key),
-                           names_hint("frame", name, frames))
+        raise CompileError(
+            f"robot {robot!r} has no frame {name!r}", loaded.span(*key), names_hint("frame", name, frames)
+        )
     return scene.frame_id(f"{robot}/{name}")
 
 

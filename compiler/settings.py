@@ -8,8 +8,13 @@ from leafwise.runtime.problem import PlannerSettings
 
 from . import syntax as st
 
-_FIELDS = {"seed": ("seed", int), "time_limit": ("time_limit", float), "iterations": ("max_iterations", int),
-           "step": ("step", float), "adaptive": ("adaptive", bool)}
+_FIELDS = {
+    "seed": ("seed", int),
+    "time_limit": ("time_limit", float),
+    "iterations": ("max_iterations", int),
+    "step": ("step", float),
+    "adaptive": ("adaptive", bool),
+}
 
 
 def planner_settings(task: st.TaskFile) -> PlannerSettings:

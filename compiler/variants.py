@@ -20,8 +20,11 @@ def with_kind_weights(compiled: CompiledTask, weights: dict[str, float]) -> Comp
     kinds = dict(spec.kind_weights)
     kinds.update({k: Weight(float(v)) for k, v in weights.items()})
     named = {}  # a named edge weight would override the kind being swept
-    graph = build_graph(replace(spec, kind_weights=kinds, edge_weights=named), compiled.resolved.scene,
-                        compiled.resolved.global_constraints)
+    graph = build_graph(
+        replace(spec, kind_weights=kinds, edge_weights=named),
+        compiled.resolved.scene,
+        compiled.resolved.global_constraints,
+    )
     old = compiled.problem
     start = graph.by_name[old.start_state.name]
     goal = Goal(graph.by_name[old.goal.state.name], old.goal.template, old.goal.free)

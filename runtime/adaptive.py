@@ -35,5 +35,7 @@ class AdaptiveProbabilities:
 
     def snapshot(self) -> dict[str, dict[str, float]]:
         """The current probabilities by state and transition name (for the plan file's stats)."""
-        return {s: {t.name: round(float(p), 4) for t, p in zip(ts, self.probabilities(s), strict=True)}
-                for s, ts in self.graph.transitions.items()}
+        return {
+            s: {t.name: round(float(p), 4) for t, p in zip(ts, self.probabilities(s), strict=True)}
+            for s, ts in self.graph.transitions.items()
+        }

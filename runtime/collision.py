@@ -60,5 +60,7 @@ class CollisionChecker:
         for k, res in enumerate(gd.collisionResults):
             if gd.activeCollisionPairs[k] and res.isCollision():
                 cp = self.geom.collisionPairs[k]
-                out.append((self.geom.geometryObjects[cp.first].name, self.geom.geometryObjects[cp.second].name))
+                out.append(
+                    (self.geom.geometryObjects[cp.first].name, self.geom.geometryObjects[cp.second].name)
+                )
         return out

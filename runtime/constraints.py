@@ -74,8 +74,9 @@ class Constraint(ABC):
 class RelativePose(Constraint):
     """log6(target⁻¹ · a⁻¹ · b) on the rows of `mask`: frame b at pose `target` in frame a (grasp, pregrasp)."""
 
-    def __init__(self, name: str, frame_a: int, frame_b: int, target: pin.SE3, mask: Sequence[bool],
-                 leaf: bool = False):
+    def __init__(
+        self, name: str, frame_a: int, frame_b: int, target: pin.SE3, mask: Sequence[bool], leaf: bool = False
+    ):
         self.rows = np.flatnonzero(np.asarray(mask, dtype=bool))
         self.dim = len(self.rows)
         super().__init__(name, leaf)
@@ -113,8 +114,9 @@ class _SurfaceRelative(Constraint):
 
     flip = True
 
-    def __init__(self, name: str, object_frame: int, surface_frame: int, leaf: bool,
-                 rhs: Sequence[float] | None = None):
+    def __init__(
+        self, name: str, object_frame: int, surface_frame: int, leaf: bool, rhs: Sequence[float] | None = None
+    ):
         super().__init__(name, leaf, rhs)
         self.object_frame, self.surface_frame = object_frame, surface_frame
         self._flip = _FLIP if self.flip else pin.SE3.Identity()
@@ -251,8 +253,15 @@ class CenterOfMass(Constraint):
     """A robot's centre of mass (the subtree of `root_joint`) in `frame` (0: the world), on the rows of `mask`
     (x, y, z): a humanoid's quasi-static balance (thesis §3.2) keeps it over the support foot."""
 
-    def __init__(self, name: str, model: pin.Model, root_joint: int, frame: int, mask: Sequence[bool],
-                 rhs: Sequence[float] | None = None):
+    def __init__(
+        self,
+        name: str,
+        model: pin.Model,
+        root_joint: int,
+        frame: int,
+        mask: Sequence[bool],
+        rhs: Sequence[float] | None = None,
+    ):
         self.rows = np.flatnonzero(np.asarray(mask, dtype=bool))
         self.dim = len(self.rows)
         super().__init__(name, False, rhs)

@@ -23,9 +23,15 @@ class Grasp:
     object: str  # the model the handle belongs to
 
     def to_json(self) -> dict:
-        return {"gripper": self.gripper, "handle": self.handle, "gripper_frame": self.gripper_frame,
-                "gripper_pose": list(self.gripper_pose), "handle_frame": self.handle_frame,
-                "handle_pose": list(self.handle_pose), "mask": list(self.mask)}
+        return {
+            "gripper": self.gripper,
+            "handle": self.handle,
+            "gripper_frame": self.gripper_frame,
+            "gripper_pose": list(self.gripper_pose),
+            "handle_frame": self.handle_frame,
+            "handle_pose": list(self.handle_pose),
+            "mask": list(self.mask),
+        }
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,7 +123,9 @@ class ConstraintGraph:
                 while chain[-1].target.waypoint:
                     nxt = [e for e in self.out_edges(chain[-1].target) if e.target is not chain[-1].source]
                     if len(nxt) != 1:
-                        raise ValueError(f"waypoint state {chain[-1].target.name!r} must have one way forward")
+                        raise ValueError(
+                            f"waypoint state {chain[-1].target.name!r} must have one way forward"
+                        )
                     chain.append(nxt[0])
                 chains.append(chain)
             total = sum(c[0].weight for c in chains)

@@ -11,6 +11,7 @@ import pinocchio as pin
 from .adaptive import AdaptiveProbabilities
 from .collision import CollisionChecker
 from .graph import Transition
+from .joining import GOAL, START, TreeJoiner
 from .observer import Observer
 from .problem import PlannerSettings, Problem
 from .roadmap import Node, Segment, Tree
@@ -18,8 +19,6 @@ from .sampling import canonical, quaternion_slices, sample_configuration
 from .shortcut import shortcut
 from .statistics import exploration_stats
 from .steering import Steering
-
-START, GOAL = 0, 1
 
 
 @dataclass
@@ -47,11 +46,15 @@ class Planner:
         for name, iq, nq, _ in problem.scene.joints():
             if problem.scene.owner_kind(name) == "object":
                 self.object_mask[iq : iq + nq] = True
-        self.robot_roots = [problem.scene.model.joints[problem.scene.joint_id(f"{s.prefix}root_joint")].idx_q
-                            for s in problem.scene.specs if s.kind == "robot" and s.root_joint == "freeflyer"]
+        self.robot_roots = [
+            problem.scene.model.joints[problem.scene.joint_id(f"{s.prefix}root_joint")].idx_q
+            for s in problem.scene.specs
+            if s.kind == "robot" and s.root_joint == "freeflyer"
+        ]
         self.adaptive = AdaptiveProbabilities(problem.graph) if settings.adaptive else None
         self.leaf_counts: tuple[dict, dict] = ({}, {})  # per tree: nodes per (state, leaf)
         self.counters = {"extensions": 0, "extension_failures": 0, "projection_failures": 0, "connections": 0}
+        self.joiner = TreeJoiner(problem.graph, self.steer, self.trees, self.counters)
 
     # -- the loop ----------------------------------------------------------------------------------------
     def solve(self) -> PlanResult:
@@ -70,13 +73,19 @@ class Planner:
         planning_time = time.perf_counter() - t0
         segments = self._solution(*found) if found else []
         if found:
-            segments = shortcut(self.steer, self.problem.graph, segments, self.rng,
-                                self.settings.shortcut_iterations)
+            segments = shortcut(
+                self.steer, self.problem.graph, segments, self.rng, self.settings.shortcut_iterations
+            )
         stats = exploration_stats(self.trees)
         if self.adaptive:
             stats["adaptive_probabilities"] = self.adaptive.snapshot()
-        stats.update(self.counters, planning_time_s=planning_time, iterations=iteration,
-                     total_time_s=time.perf_counter() - t0, collision_checks=self.checker.checks)
+        stats.update(
+            self.counters,
+            planning_time_s=planning_time,
+            iterations=iteration,
+            total_time_s=time.perf_counter() - t0,
+            collision_checks=self.checker.checks,
+        )
         result = PlanResult(found is not None, segments, stats, self.trees)
         self.observer.on_finish(result)
         return result
@@ -88,7 +97,11 @@ class Planner:
                 state = self.problem.graph.by_name[state_name]
                 near = tree.nearest(state_name, q_rand)
                 transitions = self.problem.graph.transitions[state_name]
-                p = self.adaptive.probabilities(state_name) if self.adaptive else self.problem.graph.probabilities(state)
+                p = (
+                    self.adaptive.probabilities(state_name)
+                    if self.adaptive
+                    else self.problem.graph.probabilities(state)
+                )
                 k = self.rng.choice(len(transitions), p=p)
                 new = self._extend(tree, near, transitions[k], q_rand)
                 if self.adaptive:
@@ -98,7 +111,7 @@ class Planner:
                     self.adaptive.record(state_name, k, reached, crowd)
                 if new is not None:
                     self.observer.on_extend(iteration, tree, new)
-                    found = self._connect(tree, new)
+                    found = self.joiner.connect(tree, new)
                     if found:
                         return found
         return None
@@ -125,8 +138,13 @@ class Planner:
         for _ in range(200 * self.settings.goal_samples):
             if added == self.settings.goal_samples:
                 return
-            q = np.where(goal.free, sample_configuration(self.model, self.rng), goal.template)
-            added += self._goal_root(np.where(goal.free, self._projection_start(goal.template, q), q))
+            added += self._goal_root(self._goal_sample())
+
+    def _goal_sample(self) -> np.ndarray:
+        """The goal template with its free coordinates drawn (a robot base turned, not tumbled)."""
+        goal = self.problem.goal
+        q = np.where(goal.free, sample_configuration(self.model, self.rng), goal.template)
+        return np.where(goal.free, self._projection_start(goal.template, q), q)
 
     def _goal_root(self, q: np.ndarray) -> bool:
         """Project q on the goal state (its leaf read from the template) and add it if collision-free."""
@@ -143,14 +161,13 @@ class Planner:
         goal = self.problem.goal
         if goal.fully_specified or iteration % 50:
             return None
-        q = np.where(goal.free, sample_configuration(self.model, self.rng), goal.template)
-        if self._goal_root(np.where(goal.free, self._projection_start(goal.template, q), q)):
-            return self._connect(self.trees[GOAL], len(self.trees[GOAL].nodes) - 1)
+        if self._goal_root(self._goal_sample()):
+            return self.joiner.connect(self.trees[GOAL], len(self.trees[GOAL].nodes) - 1)
         return None
 
     def _connect_roots(self):
         for j in range(len(self.trees[GOAL].nodes)):
-            found = self._connect(self.trees[GOAL], j)
+            found = self.joiner.connect(self.trees[GOAL], j)
             if found:
                 return found
         return None
@@ -189,10 +206,13 @@ class Planner:
         for iq in self.robot_roots:
             near = pin.XYZQUATToSE3(q_near[iq : iq + 7])
             rand = pin.XYZQUATToSE3(q_rand[iq : iq + 7])
-            turn = np.arctan2(rand.rotation[1, 0], rand.rotation[0, 0]) - np.arctan2(near.rotation[1, 0],
-                                                                                     near.rotation[0, 0])
-            pose = pin.SE3(pin.utils.rotate("z", turn) @ near.rotation,
-                           np.array([rand.translation[0], rand.translation[1], near.translation[2]]))
+            turn = np.arctan2(rand.rotation[1, 0], rand.rotation[0, 0]) - np.arctan2(
+                near.rotation[1, 0], near.rotation[0, 0]
+            )
+            pose = pin.SE3(
+                pin.utils.rotate("z", turn) @ near.rotation,
+                np.array([rand.translation[0], rand.translation[1], near.translation[2]]),
+            )
             start[iq : iq + 7] = canonical(pin.SE3ToXYZQUAT(pose), [slice(3, 7)])
         return start
 
@@ -207,7 +227,9 @@ class Planner:
         """A motion that did not leave its source state, labelled with that state's loop edge when it keeps
         the same constraints."""
         loop = self.problem.graph.loop_edge(edge.source)
-        if loop is not None and {id(c) for c in loop.path_constraints} == {id(c) for c in edge.path_constraints}:
+        if loop is not None and {id(c) for c in loop.path_constraints} == {
+            id(c) for c in edge.path_constraints
+        }:
             edge = loop
         return Segment(edge, configs)
 
@@ -223,119 +245,6 @@ class Planner:
         counts = self.leaf_counts[tree.index]
         counts[node.leaf_id] = counts.get(node.leaf_id, 0) + 1
         return idx
-
-    # -- connection ---------------------------------------------------------------------------------------
-    def _connect(self, tree: Tree, new: int):
-        """Try to join node `new` to the other tree: in the same leaf, or through one transition."""
-        graph = self.problem.graph
-        other = self.trees[1 - tree.index]
-        node = tree.nodes[new]
-        for other_name in other.states():
-            other_state = graph.by_name[other_name]
-            if tree.index == START:
-                candidates = self._transitions_between(node.state, other_state)
-            else:
-                candidates = self._transitions_between(other_state, node.state)
-            for transition in candidates:
-                j = other.nearest(other_name, node.q, self._leaf_filter(transition, node), np.inf)
-                if j is None:
-                    continue
-                found = self._try_join(new, j, transition) if tree.index == START else self._try_join(
-                    j, new, transition)
-                if found:
-                    return found
-        return None
-
-    @staticmethod
-    def _leaf_filter(transition, node):
-        """Loops join only nodes of the same leaf; transitions may join any leaf of the target state."""
-        return node.leaf if transition.edges[0].source is transition.edges[-1].target else None
-
-    def _transitions_between(self, a_state, b_state) -> list[Transition]:
-        return [t for t in self.problem.graph.transitions[a_state.name] if t.target is b_state]
-
-    def _try_join(self, a: int, b: int, transition: Transition):
-        """Build the transition's path from node a of the start tree exactly to node b of the goal tree."""
-        self.counters["connections"] += 1
-        qa, qb = self.trees[START].nodes[a].q, self.trees[GOAL].nodes[b].q
-        edges = transition.edges
-        segments = []
-        if len(edges) > 1 or edges[0].source is not edges[0].target:
-            lead = self._into_leaf_of(self.trees[START].nodes[a].state, edges, qa, qb)
-            if lead is None:
-                return None
-            if lead.configurations.shape[0] > 1:
-                segments.append(lead)
-                qa = lead.configurations[-1]
-        points = [qa]
-        for k in range(len(edges) - 1):
-            q = self._join_waypoint(edges, k, points, qb)
-            if q is None:
-                return None
-            points.append(q)
-        points.append(qb)
-        for k, edge in enumerate(edges):
-            configs, complete = self.steer.path(points[k], points[k + 1], edge)
-            if not complete:
-                return None
-            segments.append(Segment(edge, configs))
-        return a, b, segments
-
-    def _into_leaf_of(self, state, edges, qa: np.ndarray, qb: np.ndarray) -> Segment | None:
-        """Before a transition that must end at qb, move qa inside its own leaf to where the leaves the
-        transition keeps up to qb take qb's values (a door held open to the goal's angle before letting go,
-        a box carried above its goal spot): the foliation connects the trees, not luck. A one-configuration
-        segment when nothing needs to move."""
-        loop = self.problem.graph.loop_edge(state)
-        last = len(edges) - 1
-        holds = [{id(c) for c in e.path_constraints} for e in edges]
-        to_end = [c for c in edges[0].path_constraints
-                  if c.leaf and all(id(c) in holds[j] for j in range(last + 1))]
-        if loop is None or not to_end:
-            return Segment(edges[0], qa[None, :])
-        want = self.steer.constraint_set(to_end).rhs_from(qb)
-        have = self.steer.constraint_set(to_end).rhs_from(qa)
-        if all(np.allclose(w, h, atol=1e-6) for w, h in zip(want, have, strict=True)):
-            return Segment(edges[0], qa[None, :])
-        cs = self.steer.constraint_set(loop.path_constraints + tuple(to_end))
-        rhs = self.steer.constraint_set(loop.path_constraints).rhs_from(qa) + want
-        target = cs.project(qa, rhs)
-        if target is None:
-            return None
-        configs, complete = self.steer.path(qa, target, loop)
-        return Segment(loop, configs) if complete else None
-
-    def _join_waypoint(self, edges, k: int, points: list, qb: np.ndarray):
-        """The waypoint between edges k and k+1. A leaf constraint keeps one value along the consecutive edges
-        whose paths hold it: read at qb when that run reaches the last edge, else where the run starts; a run
-        that starts at this waypoint is left free (this waypoint sets it)."""
-        constraints, seen = [], set()
-        for c in edges[k].target_constraints + edges[k + 1].path_constraints:
-            if id(c) not in seen:
-                seen.add(id(c))
-                constraints.append(c)
-        holds = [{id(c) for c in e.path_constraints} for e in edges]
-        kept, sources = [], []
-        for c in constraints:
-            if not c.leaf:
-                kept.append(c)
-                sources.append(None)
-                continue
-            at = k if id(c) in holds[k] else k + 1
-            lo, hi = at, at
-            while lo > 0 and id(c) in holds[lo - 1]:
-                lo -= 1
-            while hi < len(edges) - 1 and id(c) in holds[hi + 1]:
-                hi += 1
-            if hi == len(edges) - 1:
-                kept.append(c)
-                sources.append(qb)
-            elif lo <= k:
-                kept.append(c)
-                sources.append(points[lo])
-        rhs = tuple(c.rhs if src is None else self.steer.constraint_set((c,)).rhs_from(src)[0]
-                    for c, src in zip(kept, sources, strict=True))
-        return self.steer.constraint_set(kept).project(points[-1], rhs)
 
     # -- solution -----------------------------------------------------------------------------------------
     def _solution(self, a: int, b: int, joining: list[Segment]) -> list[Segment]:

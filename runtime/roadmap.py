@@ -65,7 +65,9 @@ class Tree:
     def count(self, state: str) -> int:
         return self._counts.get(state, 0)
 
-    def nearest(self, state: str, q: np.ndarray, leaf: tuple | None = None, penalty: float = 0.0) -> int | None:
+    def nearest(
+        self, state: str, q: np.ndarray, leaf: tuple | None = None, penalty: float = 0.0
+    ) -> int | None:
         """Nearest node of `state`; with `leaf`, nodes of other leaves get `penalty` added (§6.3)."""
         n = self._counts.get(state, 0)
         if n == 0:

@@ -24,13 +24,21 @@ class ModelSpec:
     prefix: str = ""
 
     def to_json(self) -> dict:
-        return {"name": self.name, "kind": self.kind, "urdf": self.urdf, "srdf": self.srdf,
-                "root_joint": self.root_joint, "placement": list(self.placement), "prefix": self.prefix}
+        return {
+            "name": self.name,
+            "kind": self.kind,
+            "urdf": self.urdf,
+            "srdf": self.srdf,
+            "root_joint": self.root_joint,
+            "placement": list(self.placement),
+            "prefix": self.prefix,
+        }
 
     @staticmethod
     def from_json(d: dict) -> ModelSpec:
-        return ModelSpec(d["name"], d["kind"], d["urdf"], d["srdf"], d["root_joint"],
-                         tuple(d["placement"]), d["prefix"])
+        return ModelSpec(
+            d["name"], d["kind"], d["urdf"], d["srdf"], d["root_joint"], tuple(d["placement"]), d["prefix"]
+        )
 
 
 @dataclass(frozen=True)
@@ -106,8 +114,9 @@ def _prefix(model, coll, vis, prefix: str) -> None:
 class Scene:
     """A composite model: `model` (pin.Model), `collision` and `visual` (pin.GeometryModel), model ranges."""
 
-    def __init__(self, specs: Sequence[ModelSpec], package_dirs: Sequence[str],
-                 frames: Sequence[FrameSpec] = ()):
+    def __init__(
+        self, specs: Sequence[ModelSpec], package_dirs: Sequence[str], frames: Sequence[FrameSpec] = ()
+    ):
         self.specs = tuple(specs)
         self.package_dirs = tuple(package_dirs)
         model = pin.buildModelFromXML('<robot name="world"><link name="world"/></robot>')
@@ -131,7 +140,9 @@ class Scene:
         parent = self.frame_id(f.parent)
         pf = self.model.frames[parent]
         placement = pf.placement * pose_to_se3(f.pose)
-        return self.model.addFrame(pin.Frame(f.name, pf.parentJoint, parent, placement, pin.FrameType.OP_FRAME))
+        return self.model.addFrame(
+            pin.Frame(f.name, pf.parentJoint, parent, placement, pin.FrameType.OP_FRAME)
+        )
 
     def frame_id(self, name: str) -> int:
         fid = self.model.getFrameId(name)
@@ -149,7 +160,9 @@ class Scene:
     def joints(self) -> list[tuple[str, int, int, int]]:
         """(name, idx_q, nq, idx_v) for every joint but the universe, in configuration order."""
         m = self.model
-        return [(m.names[j], m.joints[j].idx_q, m.joints[j].nq, m.joints[j].idx_v) for j in range(1, m.njoints)]
+        return [
+            (m.names[j], m.joints[j].idx_q, m.joints[j].nq, m.joints[j].idx_v) for j in range(1, m.njoints)
+        ]
 
     def owner_kind(self, joint_name: str) -> str | None:
         """robot | object | environment: the kind of the model a (prefixed) joint belongs to."""

@@ -44,8 +44,9 @@ def _shorten(steer: Steering, seg: Segment, rng: np.random.Generator, iterations
     return Segment(seg.edge, configs)
 
 
-def shortcut(steer: Steering, graph, segments: list[Segment], rng: np.random.Generator,
-             iterations: int) -> list[Segment]:
+def shortcut(
+    steer: Steering, graph, segments: list[Segment], rng: np.random.Generator, iterations: int
+) -> list[Segment]:
     """Merge each run into one segment and try `iterations` random shortcuts on it."""
     out = []
     for run in _runs(steer, segments):

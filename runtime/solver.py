@@ -23,7 +23,9 @@ class SolverSettings:
 class ConstraintSet:
     """Constraints solved together; the right-hand side is one array per constraint."""
 
-    def __init__(self, kin: Kinematics, constraints: Sequence[Constraint], settings: SolverSettings | None = None):
+    def __init__(
+        self, kin: Kinematics, constraints: Sequence[Constraint], settings: SolverSettings | None = None
+    ):
         self.kin = kin
         self.model = kin.model
         self.constraints = tuple(constraints)
@@ -32,8 +34,14 @@ class ConstraintSet:
         self.lower = self.model.lowerPositionLimit.copy()
         self.upper = self.model.upperPositionLimit.copy()
         self.quaternions = quaternion_slices(self.model)
-        bounded = [j for j in self.model.joints[1:] if j.nq == 1 and j.nv == 1
-                   and np.isfinite(self.lower[j.idx_q]) and np.isfinite(self.upper[j.idx_q])]
+        bounded = [
+            j
+            for j in self.model.joints[1:]
+            if j.nq == 1
+            and j.nv == 1
+            and np.isfinite(self.lower[j.idx_q])
+            and np.isfinite(self.upper[j.idx_q])
+        ]
         self._iq = np.array([j.idx_q for j in bounded], dtype=int)  # 1-dof joints with limits
         self._iv = np.array([j.idx_v for j in bounded], dtype=int)
 
@@ -100,14 +108,17 @@ class ConstraintSet:
         if not self._iq.size:
             return self._iv
         qj, dj = q[self._iq], dq[self._iv]
-        out = ((qj <= self.lower[self._iq] + 1e-9) & (dj < 0)) | ((qj >= self.upper[self._iq] - 1e-9) & (dj > 0))
+        out = ((qj <= self.lower[self._iq] + 1e-9) & (dj < 0)) | (
+            (qj >= self.upper[self._iq] - 1e-9) & (dj > 0)
+        )
         return self._iv[out]
 
     def _line_search(self, q, dq, rhs, norm):
         alpha = 1.0
         for _ in range(4):
-            trial = canonical(np.clip(pin.integrate(self.model, q, alpha * dq), self.lower, self.upper),
-                              self.quaternions)
+            trial = canonical(
+                np.clip(pin.integrate(self.model, q, alpha * dq), self.lower, self.upper), self.quaternions
+            )
             e, jac = self.error(trial, rhs, jacobians=True)
             trial_norm = float(e @ e)
             if trial_norm < norm:

@@ -9,8 +9,8 @@ import pinocchio as pin
 
 from .collision import CollisionChecker
 from .constraints import Constraint, Kinematics
-from .sampling import canonical, quaternion_slices
 from .graph import Edge, State
+from .sampling import canonical, quaternion_slices
 from .solver import ConstraintSet, SolverSettings
 
 RESOLUTION = 0.04  # [rad or m] largest joint motion between two interpolated configurations
@@ -54,7 +54,11 @@ class Steering:
         steps = max(1, int(np.ceil(self.max_motion(q0, q1) / RESOLUTION)))
         out = [q0]
         for i in range(1, steps + 1):
-            q = q1 if i == steps else canonical(pin.interpolate(self.model, q0, q1, i / steps), self.quaternions)
+            q = (
+                q1
+                if i == steps
+                else canonical(pin.interpolate(self.model, q0, q1, i / steps), self.quaternions)
+            )
             if i < steps and cs.dim:
                 q = cs.project(q, rhs)
                 if q is None:

@@ -201,8 +201,12 @@ class _Verifier:
         on = {r["object"]: r["support_frame"] for r in rests}
         for name in [n for n in on if n not in held]:
             self.rests_on(where, name, on[name], qs)
-        moving = [(name, j) for name, joints in self.objects.items() if name not in held and name not in on
-                  for j in joints]
+        moving = [
+            (name, j)
+            for name, joints in self.objects.items()
+            if name not in held and name not in on
+            for j in joints
+        ]
         if not moving:
             return
         tangents = np.array([pin.difference(self.model, qs[0], q) for q in qs])  # (k, nv)
@@ -231,8 +235,11 @@ class _Verifier:
         for k, pose in enumerate(poses):
             moved = float(np.max(np.abs(pin.log6(poses[0].actInv(pose)).vector)))
             if moved > STILL_TOL:
-                self.problems.add("still", f"{where} configuration {k}: {name!r} rests on {support!r} but "
-                                           f"moved {moved:.4g} relative to it")
+                self.problems.add(
+                    "still",
+                    f"{where} configuration {k}: {name!r} rests on {support!r} but "
+                    f"moved {moved:.4g} relative to it",
+                )
                 return
 
 

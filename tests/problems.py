@@ -6,6 +6,7 @@ import importlib.metadata
 from pathlib import Path
 
 import numpy as np
+
 from leafwise.compiler.graph_builder import build_graph
 from leafwise.compiler.resolved import GraphSpec, GripperInfo, HandleInfo, ObjectInfo, SurfaceInfo
 from leafwise.runtime.problem import Goal, PlannerSettings, Problem

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
+
 from leafwise.compiler.affordances import ContactSurface
 from leafwise.compiler.packages import share_dir
 from leafwise.compiler.resolved import GraphSpec, GripperInfo, HandleInfo, ObjectInfo, SurfaceInfo

@@ -12,6 +12,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 from golden_util import assert_golden
+
 from leafwise.compiler.affordance_loader import check_names, load_affordance
 from leafwise.compiler.affordances import ContactSurface, Handle, schema_text
 from leafwise.compiler.errors import CompileError, Span

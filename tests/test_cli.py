@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import pytest
+
 from leafwise.cli.main import main
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"

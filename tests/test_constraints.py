@@ -8,12 +8,13 @@ import numpy as np
 import pinocchio as pin
 import pytest
 import scenes
+
 from leafwise.runtime import constraints as constraints_module
 from leafwise.runtime.constraints import (
     CenterOfMass,
     Constraint,
-    Level,
     Kinematics,
+    Level,
     LockedJoint,
     Placement,
     PlacementComplement,
@@ -161,8 +162,9 @@ def _level():  # the gripper's height and tilt in the world (a foot kept paralle
 
 def _level_tilt_only():  # the tilt of a frame relative to another moving frame
     scene, _ = scenes.ur5_box_table()
-    return scene.model, Level("level", scene.frame_id("ur5/gripper"), scene.frame_id("box/top"),
-                              (False, True, True), np.zeros(3))
+    return scene.model, Level(
+        "level", scene.frame_id("ur5/gripper"), scene.frame_id("box/top"), (False, True, True), np.zeros(3)
+    )
 
 
 CASES = {

@@ -9,6 +9,7 @@ from math import comb, factorial
 import pytest
 import scenes
 from golden_util import assert_golden
+
 from leafwise.compiler.graph_builder import build_graph
 from leafwise.compiler.resolved import Weight
 from leafwise.runtime.graph import ConstraintGraph

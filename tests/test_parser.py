@@ -9,6 +9,7 @@ import math
 import lark
 import pytest
 from golden_util import assert_golden
+
 from leafwise.compiler import syntax as st
 from leafwise.compiler.errors import CompileError
 from leafwise.compiler.parser import parse_file, parse_task, task_parser

@@ -9,6 +9,7 @@ import json
 import numpy as np
 import problems
 import pytest
+
 from leafwise.runtime.plan_file import TIME_STATS, PlanFileError, plan_to_json, read_plan, write_plan
 from leafwise.runtime.planner import Planner
 from leafwise.runtime.verify import verify_plan
@@ -59,7 +60,16 @@ def test_plan_has_the_design_keys(data):
     assert [m["name"] for m in data["scene"]["models"]] == ["ur5", "box", "table"]
     assert data["joints"][-1] == {"name": "box/root_joint", "nq": 7}
     seg = data["segments"][0]
-    assert list(seg) == ["edge", "state", "from", "to", "grasps", "allowed_contacts", "rests", "configurations"]
+    assert list(seg) == [
+        "edge",
+        "state",
+        "from",
+        "to",
+        "grasps",
+        "allowed_contacts",
+        "rests",
+        "configurations",
+    ]
 
 
 def test_segment_state_is_the_source_if_main_else_the_target_if_main(data):

@@ -34,8 +34,11 @@ def test_readme_error_example_is_what_the_compiler_prints(tmp_path: Path):
     shown = next(body for _, body in BLOCKS if body.startswith("box.task:"))
     shutil.copytree(ROOT / "specs" / "affordances", tmp_path / "affordances")
     shutil.copytree(ROOT / "specs" / "models", tmp_path / "models")
-    text = (ROOT / "specs" / "ur5_pick_place.task").read_text().replace("on table.top at (-0.1, -0.25)",
-                                                                         "on table.topp at (-0.1, -0.25)")
+    text = (
+        (ROOT / "specs" / "ur5_pick_place.task")
+        .read_text()
+        .replace("on table.top at (-0.1, -0.25)", "on table.topp at (-0.1, -0.25)")
+    )
     (tmp_path / "box.task").write_text(text)
     with pytest.raises(CompileError) as err:
         compile_task(str(tmp_path / "box.task"))

@@ -7,6 +7,7 @@ import sys
 
 import problems
 import pytest
+
 from leafwise.runtime.planner import Planner
 from leafwise.runtime.problem import PlannerSettings
 from leafwise.runtime.recorder import RerunRecorder

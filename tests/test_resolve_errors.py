@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 from golden_util import assert_golden
+
 from leafwise.compiler.compile import compile_task
 from leafwise.compiler.errors import CompileError
 from leafwise.runtime.collision import CollisionChecker
@@ -389,17 +390,24 @@ def test_task_without_a_goal_is_rejected(workdir, case):
 
 def test_goal_on_another_surface_compiles_with_a_state_per_surface(workdir):
     """Moving an object between surfaces is a task, not a mistake: free states per surface, one release each."""
-    text = task(imports=PICK_IMPORTS + ', "more/table2.yaml"', scene=f"{ARM}\n    table2 at (-0.5, 0, 0)\n{BOX}",
-                goal="    box on table2.top at (0, 0)")
+    text = task(
+        imports=PICK_IMPORTS + ', "more/table2.yaml"',
+        scene=f"{ARM}\n    table2 at (-0.5, 0, 0)\n{BOX}",
+        goal="    box on table2.top at (0, 0)",
+    )
     folder = workdir / "more_another_surface"
     folder.mkdir(exist_ok=True)
     (folder / "table2.yaml").write_text(TABLE2, encoding="utf-8")
     path = workdir / "another_surface.task"
-    path.write_text(text.replace('"more/table2.yaml"', '"more_another_surface/table2.yaml"'), encoding="utf-8")
+    path.write_text(
+        text.replace('"more/table2.yaml"', '"more_another_surface/table2.yaml"'), encoding="utf-8"
+    )
     compiled = compile_task(str(path))
     names = [s.name for s in compiled.graph.main_states()]
     assert names == ["ur5.gripper grasps box.top", "box on table.top", "box on table2.top"]
     assert compiled.problem.start_state.name == "box on table.top"
     assert compiled.problem.goal.state.name == "box on table2.top"
-    releases = [t.name for t in compiled.graph.transitions["ur5.gripper grasps box.top"] if t.kind == "release"]
+    releases = [
+        t.name for t in compiled.graph.transitions["ur5.gripper grasps box.top"] if t.kind == "release"
+    ]
     assert len(releases) == 2

@@ -15,6 +15,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 import scenes
+
 from leafwise.compiler.projectors import ProjectorFactory
 from leafwise.runtime.constraints import Kinematics
 from leafwise.runtime.sampling import sample_configuration
@@ -84,7 +85,10 @@ def problem(name: str) -> Problem:
     g, h = spec.grippers[0].name, spec.handles[0].name
     sets = {
         "grasp": lambda: [factory.grasp(g, h)],  # the box is free: the state "holds the box"
-        "placement": lambda: [factory.placement("box", "table.top"), factory.placement_complement("box", "table.top")],
+        "placement": lambda: [
+            factory.placement("box", "table.top"),
+            factory.placement_complement("box", "table.top"),
+        ],
         "grasp at rest": lambda: [
             factory.grasp(g, h),
             factory.placement("box", "table.top"),

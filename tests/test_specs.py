@@ -37,4 +37,6 @@ def test_same_seed_gives_the_same_search(spec: Path):
     assert runs[0].stats["nodes_per_state"] == runs[1].stats["nodes_per_state"]
     for tree_a, tree_b in zip(runs[0].trees, runs[1].trees, strict=True):
         assert [n.q.tolist() for n in tree_a.nodes] == [n.q.tolist() for n in tree_b.nodes]
-    assert [s.configurations.tolist() for s in runs[0].segments] == [s.configurations.tolist() for s in runs[1].segments]
+    assert [s.configurations.tolist() for s in runs[0].segments] == [
+        s.configurations.tolist() for s in runs[1].segments
+    ]

@@ -10,6 +10,7 @@ import shutil
 from pathlib import Path
 
 import pytest
+
 from leafwise.cli.main import main
 from leafwise.cli.sweep import execute
 from leafwise.cli.sweep_backends import LocalBackend
@@ -86,8 +87,12 @@ def test_resume_runs_only_the_missing_runs(tiny_sweep, tmp_path):
     kept = lines[:1] + lines[3:8] + [lines[8][:20]]  # two rows deleted, the last one cut mid-write
     (out / "runs.csv").write_text("".join(kept))
     log = tmp_path / "submitted.log"
-    started = execute(tiny_tasks(), RunsFile(out / "runs.csv"), LocalBackend(2),
-                      functools.partial(counting_runner, str(log)))
+    started = execute(
+        tiny_tasks(),
+        RunsFile(out / "runs.csv"),
+        LocalBackend(2),
+        functools.partial(counting_runner, str(log)),
+    )
     assert started == 3 and len(log.read_text().splitlines()) == 3
     assert keys_of(rows_of(out)) == keys_of(rows_of(tiny_sweep))
 
@@ -120,15 +125,18 @@ def test_worker_killed_mid_run_is_retried_once_then_recorded(tmp_path, always):
 
 
 # -- flags ---------------------------------------------------------------------------------------------------
-@pytest.mark.parametrize("flags, message", [
-    (["--values", "0,0.5"], "--values must lie strictly between 0 and 1"),
-    (["--values", "0.5,x"], "--values wants numbers"),
-    (["--seeds", "0"], "--seeds must be at least 1"),
-    (["--time-limit", "-1"], "--time-limit must be positive"),
-    (["--jobs", "0"], "--jobs must be at least 1"),
-    (["--cluster", "localhost"], "--cluster wants a scheduler address"),
-    (["--seed", "3"], "unknown flag '--seed'"),
-])
+@pytest.mark.parametrize(
+    "flags, message",
+    [
+        (["--values", "0,0.5"], "--values must lie strictly between 0 and 1"),
+        (["--values", "0.5,x"], "--values wants numbers"),
+        (["--seeds", "0"], "--seeds must be at least 1"),
+        (["--time-limit", "-1"], "--time-limit must be positive"),
+        (["--jobs", "0"], "--jobs must be at least 1"),
+        (["--cluster", "localhost"], "--cluster wants a scheduler address"),
+        (["--seed", "3"], "unknown flag '--seed'"),
+    ],
+)
 def test_bad_flag_is_a_usage_error_with_a_hint(capsys, tmp_path, flags, message):
     assert main(["sweep", str(PICK_PLACE), "--out", str(tmp_path), *flags]) == 2
     err = capsys.readouterr().err
@@ -147,8 +155,9 @@ def dask_scheduler():
     dask = pytest.importorskip("dask")
     distributed = pytest.importorskip("distributed")
     with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
-        cluster = distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
-                                           host="127.0.0.1", dashboard_address=None)
+        cluster = distributed.LocalCluster(
+            n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+        )
     with cluster:
         yield cluster.scheduler_address
 
@@ -168,8 +177,12 @@ def test_dask_worker_killed_mid_run_is_retried_then_recorded_never_lost(dask_sch
     from leafwise.cli.sweep_backends import DaskBackend
 
     runs = RunsFile(tmp_path / "runs.csv")
-    execute(tiny_tasks(1), runs, DaskBackend(dask_scheduler),
-            functools.partial(dying_runner, str(tmp_path), always))
+    execute(
+        tiny_tasks(1),
+        runs,
+        DaskBackend(dask_scheduler),
+        functools.partial(dying_runner, str(tmp_path), always),
+    )
     rows = {(r["p_h_nh"], r["p_nh_h"], int(r["seed"])): r for r in rows_of(tmp_path)}
     assert len(rows) == 4 and (tmp_path / "died-once").exists()
     victim = rows["0.25", "0.25", 1]

@@ -36,7 +36,7 @@ def run(args) -> int:
         raise CompileError(
             f"--iterations must be positive, not {args.iterations}", None, "e.g. --iterations 5000"
         )
-    compiled = compile_task(str(spec)).with_settings(
+    compiled = compile_task(str(spec), visuals=not args.no_rrd).with_settings(
         seed=args.seed,
         time_limit=args.time_limit,
         max_iterations=args.iterations,
@@ -48,7 +48,7 @@ def run(args) -> int:
     if rrd is not None:
         from leafwise.runtime.recorder import RerunRecorder
 
-        recorder = RerunRecorder(str(rrd))
+        recorder = RerunRecorder(str(rrd), task=args.spec)
     progress = Progress() if sys.stderr.isatty() and not args.quiet else None
     settings = compiled.settings
     result = Planner(compiled.problem, settings, Observers(recorder, progress)).solve()
@@ -79,7 +79,7 @@ def _report(result, out: Path, rrd: Path | None) -> str:
 
 
 def check(args) -> int:
-    compiled = compile_task(str(_spec_path(args.spec)))
+    compiled = compile_task(str(_spec_path(args.spec)), visuals=False)
     g = compiled.graph
     print(
         f"{args.spec}: ok: {len(g.main_states())} states ({len(g.states)} with waypoints), "

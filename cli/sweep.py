@@ -109,7 +109,7 @@ def sweep(args) -> int:
     from leafwise.compiler.compile import compile_task
 
     cfg = config(args)
-    compile_task(str(cfg.spec))  # a mistake in the spec is reported once, here, not in every run
+    compile_task(str(cfg.spec), visuals=False)  # a mistake in the spec is reported once, here, not in every run
     runs = RunsFile(cfg.out / "runs.csv")
     tasks = cfg.tasks()
     _check_resumable(runs.read(), cfg)

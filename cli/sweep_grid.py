@@ -80,7 +80,7 @@ def _compiled(spec: str):
     if spec not in _COMPILED:
         from leafwise.compiler.compile import compile_task
 
-        _COMPILED[spec] = compile_task(spec)
+        _COMPILED[spec] = compile_task(spec, visuals=False)
     return _COMPILED[spec]
 
 

@@ -77,10 +77,10 @@ def rest_state_name(resolved: ResolvedTask, rests: dict[str, str]) -> str:
     return state_name((), tuple(sorted(rests.items())), several)
 
 
-def compile_task(path: str) -> CompiledTask:
+def compile_task(path: str, visuals: bool = True) -> CompiledTask:
     """Compile the `.task` file at `path`; every mistake in it or its files raises a CompileError."""
     task = parse_file(path)
-    resolved = resolve(task)
+    resolved = resolve(task, visuals)
     graph = build_graph(resolved.graph, resolved.scene, resolved.global_constraints)
     start_state = graph.by_name[rest_state_name(resolved, resolved.start_rests)]
     goal_state = graph.by_name[rest_state_name(resolved, resolved.goal_rests)]

@@ -33,8 +33,8 @@ SETTINGS = {  # key: (units, whole number?, positive (not only >= 0)?, example)
 @functools.cache
 def task_parser() -> lark.Lark:
     """The LALR parser for `.task` files, built once (strictness is checked by the test suite)."""
-    return lark.Lark.open_from_package(
-        "leafwise.grammar", "task.lark", parser="lalr", propagate_positions=True
+    return lark.Lark.open_from_package(  # cache: lark keeps the built LALR tables in a temp file
+        "leafwise.grammar", "task.lark", parser="lalr", propagate_positions=True, cache=True
     )
 
 

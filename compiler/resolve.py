@@ -156,8 +156,9 @@ def _check_goal(task: st.TaskFile) -> None:
     )
 
 
-def resolve(task: st.TaskFile) -> ResolvedTask:
-    """Check every name of `task` against its affordance files and the models they load."""
+def resolve(task: st.TaskFile, visuals: bool = True) -> ResolvedTask:
+    """Check every name of `task` against its affordance files and the models they load (`visuals`: load
+    the visual meshes too, for a recording)."""
     loaded = _load_imports(task)
     if not loaded:
         raise CompileError(
@@ -167,7 +168,7 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
             source=task.text,
         )
     specs = _model_specs(loaded, placements(task, loaded))
-    scene = _build_scene(specs, _frames(loaded), task)
+    scene = _build_scene(specs, _frames(loaded), task, visuals)
     cat = _catalogue(loaded, scene)
     objs = objects(task, cat, scene, _section_span(task, "scene"))
     spec = graph_spec(task, cat, objs)
@@ -194,9 +195,9 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
     )
 
 
-def _build_scene(specs, frames, task) -> Scene:
+def _build_scene(specs, frames, task, visuals: bool = True) -> Scene:
     try:
-        return Scene(specs, package_dirs(), frames)
+        return Scene(specs, package_dirs(), frames, visuals)
     except KeyError as err:  # a frame's parent missing: check_names reports it with a span below
         scene = Scene(specs, package_dirs())
         for name, item in _load_imports(task).items():

@@ -62,14 +62,19 @@ def _root_joint(kind: str):
     return {"fixed": None, "freeflyer": pin.JointModelFreeFlyer(), "planar": pin.JointModelPlanar()}[kind]
 
 
-def _load(spec: ModelSpec, package_dirs: Sequence[str]):
-    """Load one URDF with its root joint, SRDF-filtered self-collision pairs and prefixed names."""
+def _load(spec: ModelSpec, package_dirs: Sequence[str], visuals: bool):
+    """Load one URDF with its root joint, SRDF-filtered self-collision pairs and prefixed names; its visual
+    meshes only when asked (they cost most of the loading and only a recording shows them)."""
     root = _root_joint(spec.root_joint)
     kwargs = {"package_dirs": list(package_dirs)}
     if root is not None:
         kwargs["root_joint"] = root
         kwargs["root_joint_name"] = "root_joint"
-    model, coll, vis = pin.buildModelsFromUrdf(spec.urdf, **kwargs)
+    if visuals:
+        model, coll, vis = pin.buildModelsFromUrdf(spec.urdf, **kwargs)
+    else:
+        model, coll = pin.buildModelsFromUrdf(spec.urdf, geometry_types=[pin.GeometryType.COLLISION], **kwargs)
+        vis = pin.GeometryModel()
     for g in coll.geometryObjects:
         if isinstance(g.geometry, pin.coal.BVHModelBase):
             g.geometry.buildConvexHull(True, "Qt")  # a real hull, see DESIGN facts
@@ -115,7 +120,11 @@ class Scene:
     """A composite model: `model` (pin.Model), `collision` and `visual` (pin.GeometryModel), model ranges."""
 
     def __init__(
-        self, specs: Sequence[ModelSpec], package_dirs: Sequence[str], frames: Sequence[FrameSpec] = ()
+        self,
+        specs: Sequence[ModelSpec],
+        package_dirs: Sequence[str],
+        frames: Sequence[FrameSpec] = (),
+        visuals: bool = True,
     ):
         self.specs = tuple(specs)
         self.package_dirs = tuple(package_dirs)
@@ -123,7 +132,7 @@ class Scene:
         coll, vis = pin.GeometryModel(), pin.GeometryModel()
         self.geometry_owner: dict[str, str] = {}  # geometry name -> model name
         for spec in self.specs:
-            m, c, v = _load(spec, package_dirs)
+            m, c, v = _load(spec, package_dirs, visuals)
             for g in c.geometryObjects:
                 self.geometry_owner[g.name] = spec.name
             placement = pose_to_se3(spec.placement) if spec.root_joint == "fixed" else pin.SE3.Identity()

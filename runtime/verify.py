@@ -251,7 +251,7 @@ def _scene(data: dict, problems: Problems) -> Scene | None:
     try:
         scene_data = data["scene"]
         specs = [ModelSpec.from_json(m) for m in scene_data["models"]]
-        return Scene(specs, scene_data["package_dirs"])
+        return Scene(specs, scene_data["package_dirs"], visuals=False)
     except Exception as err:  # noqa: BLE001 - pinocchio raises several types for unloadable models
         problems.add("scene", f"cannot rebuild the scene: {type(err).__name__}: {err}")
         return None

@@ -1,0 +1,124 @@
+"""The OMPL benchmark log of one compared problem: one experiment, two planners (leafwise and HPP).
+
+The text is ompl::tools::Benchmark::saveResultsToFile's, as bench/ompl_log.py writes it for leafwise alone
+(same status enum, same value format), with a second planner block for HPP's runs. Planner Arena then
+plots both planners of the problem side by side: `ompl_benchmark_statistics.py LOG -d bench.db`.
+"""
+
+from __future__ import annotations
+
+from . import ompl_log
+from .machine import Machine
+
+LEAFWISE = ompl_log.PLANNER  # "leafwise_crrt"
+HPP = "hpp_manipulation_planner"
+
+
+def _leafwise_properties():
+    props = dict(ompl_log.PROPERTIES)
+    props["import time REAL"] = lambda c: c.setup.get("import_time_s")
+    props["load graph time REAL"] = lambda c: c.setup.get("compile_time_s")
+    return props
+
+
+def _hpp_properties():
+    status = ompl_log.STATUS_OF
+    return {
+        "check time REAL": lambda h: h.result.get("check_time_s"),
+        "correct solution BOOLEAN": lambda h: h.valid,
+        "cpu time REAL": lambda h: h.cpu_time_s,
+        "graph time REAL": lambda h: h.result.get("graph_time_s"),
+        "import time REAL": lambda h: h.result.get("import_time_s"),
+        "load graph time REAL": lambda h: h.load_graph_time_s,
+        "load time REAL": lambda h: h.result.get("load_time_s"),
+        "memory REAL": lambda h: h.peak_rss_mb,
+        "nodes INTEGER": lambda h: h.result.get("nodes"),
+        "overhead time REAL": lambda h: h.overhead_time_s,
+        "path length REAL": lambda h: h.result.get("path_length"),
+        "seed INTEGER": lambda h: h.seed,
+        "solved BOOLEAN": lambda h: h.solved,
+        "status ENUM": lambda h: status[h.status],
+        "time REAL": lambda h: h.planning_time_s,
+        "wall time REAL": lambda h: h.wall_time_s,
+    }
+
+
+class _LeafwiseRow:
+    """A leafwise Run seen through ompl_log.PROPERTIES, with the set-up times of compare_setup."""
+
+    def __init__(self, run, setup: dict):
+        self._run, self.setup = run, setup
+
+    def __getattr__(self, name):
+        return getattr(self._run, name)
+
+
+def _planner(name: str, common: dict, props: dict, rows: list) -> list[str]:
+    names = sorted(props)
+    lines = [
+        name,
+        f"{len(common)} common properties",
+        *(f"{k} = {common[k]}" for k in sorted(common)),
+        f"{len(names)} properties for each run",
+        *names,
+        f"{len(rows)} runs",
+    ]
+    lines += ["".join(f"{ompl_log._value(props[p](r))}; " for p in names) for r in rows]
+    return [*lines, "."]
+
+
+def render(
+    name: str,
+    pairs: list,
+    machine: Machine,
+    hpp_versions: dict,
+    *,
+    started: str,
+    time_limit_s: float,
+    total_time_s: float,
+    first_seed: int,
+    command: str,
+    tasks: dict,
+) -> str:
+    """`pairs`: the problem's Pair objects (compare.py), one per seed, in seed order."""
+    version = machine.versions.get("leafwise", "0.0.0")
+    commit = machine.git.split()[0] if machine.git else ""
+    hpp = ", ".join(f"{k} {v}" for k, v in hpp_versions.items())
+    setup = (
+        f"leafwise vs HPP on problem {name}: leafwise task {tasks['leafwise']}, HPP script {tasks['hpp']}\n"
+        f"{len(pairs)} seeds from {first_seed}, one process per run, leafwise and HPP runs alternating\n"
+        f"command: {command}\nsource: git {machine.git or 'unknown'}\nHPP side: {hpp}\n"
+        f"{ompl_log.MEANINGS}\n"
+        "load graph time: leafwise's compile (models, graph, projectors), measured in a separate process;\n"
+        "HPP's model loading + graph factory + problem settings, measured in the run. HPP's correct\n"
+        "solution: its path re-checked (continuous collision, constraints every 0.01), not its edges' 0.05\n"
+        "discretised check; leafwise's: `plan verify`."
+    )
+    lines = [
+        f"leafwise version {version}" + (f"+git.{commit}" if commit else ""),
+        f"Experiment {ompl_log._word(name)}",
+        "0 experiment properties",
+        f"Running on {ompl_log._word(machine.host)}",
+        f"Starting at {started}",
+        *ompl_log._block(setup),
+        *ompl_log._block("\n".join(machine.lines()) + "\n"),
+        f"{first_seed} is the random seed",
+        f"{time_limit_s:g} seconds per run",
+        f"{ompl_log.NO_MEMORY_LIMIT} MB per run",
+        f"{len(pairs)} runs per planner",
+        f"{total_time_s:.3f} seconds spent to collect the data",
+        "1 enum type",
+        "|".join(("status", *ompl_log.STATUS)),
+        "2 planners",
+    ]
+    common = {"runs": "one process per run", "time_limit": f"{time_limit_s:g}"}
+    lines += _planner(
+        LEAFWISE,
+        {**common, "command": "plan run --no-rrd --quiet"},
+        _leafwise_properties(),
+        [_LeafwiseRow(p.leafwise, p.setup) for p in pairs],
+    )
+    lines += _planner(
+        HPP, {**common, "command": "bench/hpp/<problem>.py"}, _hpp_properties(), [p.hpp for p in pairs]
+    )
+    return "\n".join(lines) + "\n"

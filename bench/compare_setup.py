@@ -1,0 +1,33 @@
+"""leafwise's set-up times, which its plan file does not hold: one process that imports what `plan run`
+imports and compiles a task, as `plan run` does, and prints {import_time_s, compile_time_s} as JSON.
+
+    python bench/compare_setup.py TASK
+
+bench/compare.py runs it beside each leafwise run (in its own process, untimed by the run) so the table can
+say where a `plan` process's time goes: interpreter start, imports, compile (models, graph, projectors),
+planning. The process's own wall time minus the two is the interpreter's start and exit.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+
+
+def main(argv=None) -> int:
+    task = (argv or sys.argv[1:])[0]
+    t0 = time.perf_counter()
+    from leafwise.compiler.compile import compile_task
+    from leafwise.runtime.plan_file import plan_to_json  # noqa: F401
+    from leafwise.runtime.planner import Planner  # noqa: F401  (imported by `plan run` too)
+
+    t1 = time.perf_counter()
+    compile_task(task)
+    t2 = time.perf_counter()
+    print(json.dumps({"import_time_s": t1 - t0, "compile_time_s": t2 - t1}), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -43,3 +43,18 @@ def test_readme_error_example_is_what_the_compiler_prints(tmp_path: Path):
     with pytest.raises(CompileError) as err:
         compile_task(str(tmp_path / "box.task"))
     assert err.value.format().replace(str(tmp_path) + "/", "") + "\n" == shown
+
+
+def test_readme_run_output_is_what_plan_prints(tmp_path: Path, capsys):
+    from leafwise.cli.main import main
+
+    shown = next(body for _, body in BLOCKS if body.startswith("solved in"))
+    code = main([str(ROOT / "specs" / "ur5_pick_place.task"), "--out", str(tmp_path / "ur5_pick_place.plan.json")])
+    printed = capsys.readouterr().out
+    assert code == 0
+
+    def shape(text: str) -> list[str]:  # times and folders vary by machine
+        text = re.sub(r"solved in [0-9.]+ s", "solved in T s", text)
+        return [re.sub(r"(plan|recording): .*/", r"\1: DIR/", line) for line in text.strip().splitlines()]
+
+    assert shape(printed) == shape(shown)

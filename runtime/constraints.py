@@ -19,6 +19,7 @@ class Kinematics:
         self.data = model.createData()
         self.q: np.ndarray | None = None
         self._jacobians = False
+        self.memo: dict = {}
 
     def update(self, q: np.ndarray, jacobians: bool) -> None:
         if jacobians:
@@ -27,6 +28,7 @@ class Kinematics:
             pin.forwardKinematics(self.model, self.data, q)
         pin.updateFramePlacements(self.model, self.data)
         self.q, self._jacobians = q, jacobians
+        self.memo: dict = {}  # results shared by constraints at this configuration (a placement and its complement)
 
     def placement(self, frame: int) -> pin.SE3:
         return self.data.oMf[frame]
@@ -104,8 +106,8 @@ def _rotation_derivatives(r: np.ndarray, jac: np.ndarray):
     """d(position), d(x axis), d(z axis) of a frame of rotation r, from its body Jacobian; each (3, nv)."""
     jv, jw = jac[:3], jac[3:]
     dp = r @ jv
-    dx = np.outer(r[:, 1], jw[2]) - np.outer(r[:, 2], jw[1])
-    dz = np.outer(r[:, 0], jw[1]) - np.outer(r[:, 1], jw[0])
+    dx = r[:, 1:2] * jw[2] - r[:, 2:3] * jw[1]
+    dz = r[:, 0:1] * jw[1] - r[:, 1:2] * jw[0]
     return dp, dx, dz
 
 
@@ -125,6 +127,12 @@ class _SurfaceRelative(Constraint):
         return kin.placement(self.surface_frame).actInv(kin.placement(self.object_frame) * self._flip)
 
     def _derivatives(self, kin: Kinematics):
+        key = ("surface", self.object_frame, self.surface_frame, self.flip)
+        if key not in kin.memo:
+            kin.memo[key] = self._compute_derivatives(kin)
+        return kin.memo[key]
+
+    def _compute_derivatives(self, kin: Kinematics):
         m = self._relative(kin)
         jo = kin.local_jacobian(self.object_frame)
         js = kin.local_jacobian(self.surface_frame)
@@ -216,11 +224,15 @@ class PlacementComplement(_SurfaceRelative):
         return np.array([m.translation[0], m.translation[1], np.arctan2(r[1, 0], r[0, 0])])
 
     def jacobian(self, kin: Kinematics) -> np.ndarray:
+        return self.value_and_jacobian(kin)[1]
+
+    def value_and_jacobian(self, kin: Kinematics) -> tuple[np.ndarray, np.ndarray]:
         m, (dp, dx, _) = self._derivatives(kin)
         r = m.rotation
         n2 = r[0, 0] ** 2 + r[1, 0] ** 2
         dyaw = (r[0, 0] * dx[1] - r[1, 0] * dx[0]) / n2
-        return np.vstack([dp[0], dp[1], dyaw])
+        value = np.array([m.translation[0], m.translation[1], np.arctan2(r[1, 0], r[0, 0])])
+        return value, np.vstack([dp[0], dp[1], dyaw])
 
 
 class LockedJoint(Constraint):

@@ -106,11 +106,15 @@ def verify(args) -> int:
     if not path.is_file():
         raise CompileError(f"no such file: {args.plan}", None, "give a plan file written by `plan SPEC`")
     try:
-        report = verify_plan(read_plan(path))
+        data = read_plan(path)
+        report = verify_plan(data)
     # not JSON or not leafwise.plan/1 (PlanFileError), or a key or value of the wrong kind inside
     except (PlanFileError, KeyError, TypeError, ValueError) as err:
         message = str(err) if isinstance(err, PlanFileError) else f"{args.plan}: not a plan file: {err!r}"
         raise CompileError(message, None, "give a plan file written by `plan SPEC`") from err
+    if report.ok and not data.get("solved"):
+        print(f"{args.plan}: the plan is unsolved: it holds no motion to verify", file=sys.stderr)
+        return EXIT_UNSOLVED
     if report.ok:
         _say(args, f"{args.plan}: ok ({report.checked})")
         return EXIT_SOLVED

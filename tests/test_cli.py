@@ -178,3 +178,12 @@ def test_verify_of_a_plan_with_a_moved_box_exits_1(capsys, solved_plan, tmp_path
     code, _, err = run(capsys, "verify", tampered)
     assert code == 1
     assert "problem" in err and "box" in err
+
+
+def test_verify_of_an_unsolved_plan_says_so_and_exits_1(tmp_path, capsys):
+    out = tmp_path / "unsolved.json"
+    spec = str(SPECS / "door.task")
+    assert main([spec, "--iterations", "1", "--no-rrd", "--quiet", "--out", str(out)]) == 1
+    capsys.readouterr()
+    assert main(["verify", str(out)]) == 1
+    assert "unsolved" in capsys.readouterr().err

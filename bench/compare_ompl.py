@@ -81,8 +81,6 @@ def render(
     tasks: dict,
 ) -> str:
     """`pairs`: the problem's Pair objects (compare.py), one per seed, in seed order."""
-    version = machine.versions.get("leafwise", "0.0.0")
-    commit = machine.git.split()[0] if machine.git else ""
     hpp = ", ".join(f"{k} {v}" for k, v in hpp_versions.items())
     setup = (
         f"leafwise vs HPP on problem {name}: leafwise task {tasks['leafwise']}, HPP script {tasks['hpp']}\n"
@@ -94,23 +92,17 @@ def render(
         "solution: its path re-checked (continuous collision, constraints every 0.01), not its edges' 0.05\n"
         "discretised check; leafwise's: `plan verify`."
     )
-    lines = [
-        f"leafwise version {version}" + (f"+git.{commit}" if commit else ""),
-        f"Experiment {ompl_log._word(name)}",
-        "0 experiment properties",
-        f"Running on {ompl_log._word(machine.host)}",
-        f"Starting at {started}",
-        *ompl_log._block(setup),
-        *ompl_log._block("\n".join(machine.lines()) + "\n"),
-        f"{first_seed} is the random seed",
-        f"{time_limit_s:g} seconds per run",
-        f"{ompl_log.NO_MEMORY_LIMIT} MB per run",
-        f"{len(pairs)} runs per planner",
-        f"{total_time_s:.3f} seconds spent to collect the data",
-        "1 enum type",
-        "|".join(("status", *ompl_log.STATUS)),
-        "2 planners",
-    ]
+    lines = ompl_log.header(
+        name,
+        machine,
+        started=started,
+        setup=setup,
+        first_seed=first_seed,
+        time_limit_s=time_limit_s,
+        runs=len(pairs),
+        total_time_s=total_time_s,
+        planners=2,
+    )
     common = {"runs": "one process per run", "time_limit": f"{time_limit_s:g}"}
     lines += _planner(
         LEAFWISE,

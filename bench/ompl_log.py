@@ -132,36 +132,60 @@ def _planner_lines(e: Experiment) -> list[str]:
     return [*lines, "."]
 
 
-def render(e: Experiment, machine: Machine) -> str:
-    """The log's text, in saveResultsToStream's order (OMPL 1.6)."""
+def header(
+    name: str,
+    machine: Machine,
+    *,
+    started: str,
+    setup: str,
+    first_seed: int,
+    time_limit_s: float,
+    runs: int,
+    total_time_s: float,
+    planners: int,
+) -> list[str]:
+    """The lines before the planners, in saveResultsToStream's order (OMPL 1.6); `setup` is free text."""
     version = machine.versions.get("leafwise", "0.0.0")
     commit = machine.git.split()[0] if machine.git else ""
+    return [
+        f"leafwise version {version}" + (f"+git.{commit}" if commit else ""),
+        f"Experiment {_word(name)}",
+        "0 experiment properties",
+        f"Running on {_word(machine.host)}",
+        f"Starting at {started}",
+        *_block(setup),
+        *_block("\n".join(machine.lines()) + "\n"),
+        f"{first_seed} is the random seed",
+        f"{time_limit_s:g} seconds per run",
+        f"{NO_MEMORY_LIMIT} MB per run",
+        f"{runs} runs per planner",
+        f"{total_time_s:.3f} seconds spent to collect the data",
+        "1 enum type",
+        "|".join(("status", *STATUS)),
+        f"{planners} planners",
+    ]
+
+
+def render(e: Experiment, machine: Machine) -> str:
+    """The log's text for one leafwise experiment."""
     setup = (
         f"leafwise benchmark of {e.spec} (task sha256 {e.task_sha256 or 'unknown'})\n"
         f"{len(e.runs)} runs, seeds {e.first_seed}-{e.first_seed + len(e.runs) - 1}, one process each, "
         f"{e.jobs} at a time\ncommand: {e.command}\n"
         f"source: git {machine.git or 'unknown'}\n{MEANINGS}\n"
     )
-    cpu = "\n".join(machine.lines()) + "\n"
-    lines = [
-        f"leafwise version {version}" + (f"+git.{commit}" if commit else ""),
-        f"Experiment {_word(e.name)}",
-        "0 experiment properties",
-        f"Running on {_word(machine.host)}",
-        f"Starting at {e.started}",
-        *_block(setup),
-        *_block(cpu),
-        f"{e.first_seed} is the random seed",
-        f"{e.time_limit_s:g} seconds per run",
-        f"{NO_MEMORY_LIMIT} MB per run",
-        f"{len(e.runs)} runs per planner",
-        f"{e.total_time_s:.3f} seconds spent to collect the data",
-        "1 enum type",
-        "|".join(("status", *STATUS)),
-        "1 planners",
-        *_planner_lines(e),
-    ]
-    return "\n".join(lines) + "\n"
+    lines = header(
+        e.name,
+        machine,
+        started=e.started,
+        setup=setup,
+        first_seed=e.first_seed,
+        time_limit_s=e.time_limit_s,
+        runs=len(e.runs),
+        total_time_s=e.total_time_s,
+        planners=1,
+    )
+    return "\n".join([*lines, *_planner_lines(e)]) + "\n"
 
 
 def log_paths(path: Path, names: list[str]) -> dict[str, Path]:

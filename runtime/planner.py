@@ -119,10 +119,7 @@ class Planner:
     # -- roots ---------------------------------------------------------------------------------------------
     def _add_root(self, tree_index: int, q: np.ndarray, state) -> int:
         tree = self.trees[tree_index]
-        q = canonical(q.copy(), quaternion_slices(self.model))
-        node = Node(q, state, self.steer.leaf_key(state, q), None, ())
-        idx = tree.add(node)
-        self.leaf_counts[tree_index][node.leaf_id] = self.leaf_counts[tree_index].get(node.leaf_id, 0) + 1
+        idx = self._add(tree, None, canonical(q.copy(), quaternion_slices(self.model)), state, ())
         self.observer.on_extend(0, tree, idx)
         return idx
 
@@ -239,7 +236,7 @@ class Planner:
         cs = self.steer.constraint_set(edge.path_constraints)
         return cs.project(pin.interpolate(self.model, q0, q1, t), cs.rhs_from(q0))
 
-    def _add(self, tree: Tree, parent: int, q: np.ndarray, state, segments) -> int:
+    def _add(self, tree: Tree, parent: int | None, q: np.ndarray, state, segments) -> int:
         node = Node(q, state, self.steer.leaf_key(state, q), parent, tuple(segments))
         idx = tree.add(node)
         counts = self.leaf_counts[tree.index]

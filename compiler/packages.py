@@ -57,5 +57,7 @@ def _resolve_package(uri: str) -> Path:
             if path.is_file():
                 return path
             raise UnresolvedPath(f"'{uri}' not found: no file {path}")
-    known = sorted(p.name for root in roots if root.is_dir() for p in root.iterdir() if p.is_dir())
+    known = sorted(
+        p.name for root in roots if root.is_dir() for p in root.iterdir() if (p / "package.xml").is_file()
+    )
     raise UnresolvedPath(f"package '{package}' not found", hint=names_hint("package", package, known))

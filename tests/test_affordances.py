@@ -267,6 +267,14 @@ MISTAKES = {
 
 def compile_error(tmp_path, monkeypatch, text: str) -> CompileError:
     monkeypatch.chdir(tmp_path)
+    # The share folder holds whatever else is installed (HPP's packages with the bench extra): the golden
+    # hint must not depend on it, so package:// resolves against a share of two packages here.
+    share = tmp_path / "share"
+    for package in ("example-robot-data", "my_robots"):
+        (share / package).mkdir(parents=True)
+        (share / package / "package.xml").write_text("<package/>")
+    (share / "cmake").mkdir()  # a folder without package.xml is not a package
+    monkeypatch.setattr("leafwise.compiler.packages.package_dirs", lambda: [str(share)])
     Path("bad.yaml").write_text(text)
     with pytest.raises(CompileError) as caught:
         load_affordance(Path("bad.yaml"))

@@ -7,7 +7,7 @@ import pinocchio as pin
 
 from leafwise.runtime.constraints import LockedJoint, Placement, PlacementComplement, RelativePose
 from leafwise.runtime.graph import Grasp
-from leafwise.runtime.scene import Scene
+from leafwise.runtime.scene import Scene, pose_to_se3
 
 from .resolved import GraphSpec
 
@@ -77,7 +77,7 @@ class ProjectorFactory:
 
     def grasp_record(self, g: str, h: str) -> Grasp:
         gripper, handle = self.grippers[g], self.handles[h]
-        handle_pose = pin.XYZQUATToSE3(np.asarray(handle.pose)) * self._shift(h, handle.offset).inverse()
+        handle_pose = pose_to_se3(handle.pose) * self._shift(h, handle.offset).inverse()
         return Grasp(
             g,
             h,

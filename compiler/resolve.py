@@ -6,9 +6,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pinocchio as pin
 
-from leafwise.runtime.scene import FrameSpec, ModelSpec, Scene
+from leafwise.runtime.scene import FrameSpec, ModelSpec, Scene, pose_to_se3
 
 from . import syntax as st
 from .affordance_loader import LoadedAffordance, check_names, load_affordance
@@ -128,7 +127,7 @@ def _catalogue(loaded, scene: Scene) -> Catalogue:
                 h.offset,
             )
         for c in a.contacts:
-            frame = pin.XYZQUATToSE3(np.array(c.frame()))
+            frame = pose_to_se3(c.frame())
             polygon = tuple(tuple(frame.actInv(np.array(v))[:2]) for v in c.polygon)
             surfaces[f"{name}.{c.name}"] = SurfaceInfo(
                 f"{name}.{c.name}", name, f"{p}contact:{c.name}", _geometries_on(scene, {p + c.link}), polygon

@@ -6,6 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
+from leafwise.runtime.scene import pose_to_se3
+
 from . import syntax as st
 from .affordances import Robot
 from .errors import CompileError, Span, names_hint, part_span
@@ -200,7 +202,7 @@ class ConfigurationBuilder:
         for item in self.task.scene:
             if isinstance(item, st.Placed) and item.model.text in roots:
                 j, kind = roots[item.model.text]
-                pose = pin.XYZQUATToSE3(np.array(pose_of(item.pose)))
+                pose = pose_to_se3(pose_of(item.pose))
                 if kind == "freeflyer":
                     q[j.idx_q : j.idx_q + 7] = pin.SE3ToXYZQUAT(pose)
                 else:

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
-_FLIP = pin.SE3(pin.utils.rotate("x", np.pi), np.zeros(3))  # turns an outward contact normal inward
+FLIP = pin.SE3(pin.utils.rotate("x", np.pi), np.zeros(3))  # turns an outward contact normal inward
 
 
 class Kinematics:
@@ -121,7 +121,7 @@ class _SurfaceRelative(Constraint):
     ):
         super().__init__(name, leaf, rhs)
         self.object_frame, self.surface_frame = object_frame, surface_frame
-        self._flip = _FLIP if self.flip else pin.SE3.Identity()
+        self._flip = FLIP if self.flip else pin.SE3.Identity()
 
     def _relative(self, kin: Kinematics) -> pin.SE3:
         return kin.placement(self.surface_frame).actInv(kin.placement(self.object_frame) * self._flip)

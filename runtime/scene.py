@@ -51,7 +51,12 @@ class FrameSpec:
 
 
 def pose_to_se3(pose: Sequence[float]) -> pin.SE3:
-    return pin.XYZQUATToSE3(np.asarray(pose, dtype=float))
+    """[x, y, z, qx, qy, qz, qw] → SE3, the quaternion normalised: poses written with 8 digits
+    (0.70710678) would otherwise give rotations off orthonormal by 1e-8, which explicit constraints turn into
+    1e-9 errors and quaternion conversions into kinks."""
+    v = np.asarray(pose, dtype=float).copy()
+    v[3:] /= np.linalg.norm(v[3:])
+    return pin.XYZQUATToSE3(v)
 
 
 def se3_to_pose(m: pin.SE3) -> tuple[float, ...]:
@@ -73,7 +78,9 @@ def _load(spec: ModelSpec, package_dirs: Sequence[str], visuals: bool):
     if visuals:
         model, coll, vis = pin.buildModelsFromUrdf(spec.urdf, **kwargs)
     else:
-        model, coll = pin.buildModelsFromUrdf(spec.urdf, geometry_types=[pin.GeometryType.COLLISION], **kwargs)
+        model, coll = pin.buildModelsFromUrdf(
+            spec.urdf, geometry_types=[pin.GeometryType.COLLISION], **kwargs
+        )
         vis = pin.GeometryModel()
     for g in coll.geometryObjects:
         if isinstance(g.geometry, pin.coal.BVHModelBase):

@@ -9,6 +9,7 @@ import numpy as np
 import pinocchio as pin
 
 from .constraints import Constraint, Kinematics
+from .explicit import explicit_forms
 from .sampling import canonical, quaternion_slices
 
 
@@ -21,15 +22,29 @@ class SolverSettings:
 
 
 class ConstraintSet:
-    """Constraints solved together; the right-hand side is one array per constraint."""
+    """Constraints solved together; the right-hand side is one array per constraint.
+
+    With `explicit` (the default) the groups that fix a joint outright (runtime/explicit.py) are computed and
+    Newton runs on the rest only."""
 
     def __init__(
-        self, kin: Kinematics, constraints: Sequence[Constraint], settings: SolverSettings | None = None
+        self,
+        kin: Kinematics,
+        constraints: Sequence[Constraint],
+        settings: SolverSettings | None = None,
+        explicit: bool = True,
     ):
         self.kin = kin
         self.model = kin.model
         self.constraints = tuple(constraints)
         self.dim = sum(c.dim for c in self.constraints)
+        self.forms = explicit_forms(self.model, self.constraints) if explicit else []
+        done = {i for f in self.forms for i in f.indices}
+        self.implicit = tuple(i for i in range(len(self.constraints)) if i not in done)
+        self._moving = [f for f in self.forms if not f.constant]
+        self._outputs_v = np.array(
+            sorted(v for f in self.forms for v in range(f.v_slice.start, f.v_slice.stop)), dtype=int
+        )
         self.settings = settings or SolverSettings()
         self.lower = self.model.lowerPositionLimit.copy()
         self.upper = self.model.upperPositionLimit.copy()
@@ -76,10 +91,14 @@ class ConstraintSet:
         q = q0.copy()
         if self.dim == 0:
             return q
-        e, _ = self.error(q, rhs)
+        if self.forms:
+            q = self._apply(q, rhs, self.forms)
+            if q is None or not self.implicit:
+                return q
+        e, _ = self._implicit_error(q, rhs)
         if float(np.max(np.abs(e))) <= s.tolerance:
             return q  # often so along a path that keeps an object still: no Jacobian needed
-        e, jac = self.error(q, rhs, jacobians=True)
+        e, jac = self._implicit_error(q, rhs, jacobians=True)
         norm = float(e @ e)
         for _ in range(s.max_iterations):
             if float(np.max(np.abs(e))) <= s.tolerance:
@@ -94,6 +113,37 @@ class ConstraintSet:
             if q is None:
                 return None
         return q if float(np.max(np.abs(e))) <= s.tolerance else None
+
+    def _apply(self, q: np.ndarray, rhs, forms) -> np.ndarray | None:
+        """q with the outputs of `forms` written (forward kinematics before each round), None when an output
+        leaves its joint's bounds."""
+        current = None
+        for f in forms:
+            if f.kind == "pose" and f.round != current:
+                self.kin.update(q, jacobians=False)
+                current = f.round
+            f.apply(q, self.kin, rhs)
+            out = q[f.q_slice]
+            if np.any(out < self.lower[f.q_slice] - 1e-9) or np.any(out > self.upper[f.q_slice] + 1e-9):
+                return None
+        return q
+
+    def _implicit_error(self, q: np.ndarray, rhs: Sequence[np.ndarray], jacobians: bool = False):
+        """Error and Jacobian of the implicit constraints alone, the Jacobian reduced to the Newton variables
+        (the outputs' columns zero, the moving outputs' dependence added by the chain rule)."""
+        if not self.forms:
+            return self.error(q, rhs, jacobians)
+        self.kin.update(q, jacobians)
+        cs = [(self.constraints[i], rhs[i]) for i in self.implicit]
+        if not jacobians:
+            return np.concatenate([c.error(c.value(self.kin), r) for c, r in cs]), None
+        pairs = [c.value_and_jacobian(self.kin) for c, _ in cs]
+        e = np.concatenate([c.error(v, r) for (c, r), (v, _) in zip(cs, pairs, strict=True)])
+        jac = np.vstack([j for _, j in pairs])
+        for f in self._moving:
+            jac += jac[:, f.v_slice] @ f.jacobian(self.kin, rhs)
+        jac[:, self._outputs_v] = 0.0
+        return e, jac
 
     def _step(self, jac: np.ndarray, e: np.ndarray) -> np.ndarray:
         """Damped Gauss-Newton step (nv,), scaled down to at most `max_step` on every coordinate."""
@@ -119,7 +169,10 @@ class ConstraintSet:
             trial = canonical(
                 np.clip(pin.integrate(self.model, q, alpha * dq), self.lower, self.upper), self.quaternions
             )
-            e, jac = self.error(trial, rhs, jacobians=True)
+            if self._moving and self._apply(trial, rhs, self._moving) is None:
+                alpha *= 0.5
+                continue
+            e, jac = self._implicit_error(trial, rhs, jacobians=True)
             trial_norm = float(e @ e)
             if trial_norm < norm:
                 return trial, e, jac, trial_norm

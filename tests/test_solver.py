@@ -96,7 +96,9 @@ def problem(name: str) -> Problem:
         ],
         "door grasp": lambda: [factory.grasp(g, h)],  # the hinge is free
     }
-    return Problem(scene, spec, RecordingSet(Kinematics(scene.model), sets[name]()), name != "door grasp")
+    # Newton alone (explicit=False): these sets are all explicit otherwise (tests/test_explicit.py)
+    constraints = RecordingSet(Kinematics(scene.model), sets[name](), explicit=False)
+    return Problem(scene, spec, constraints, name != "door grasp")
 
 
 @dataclass(frozen=True)

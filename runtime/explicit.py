@@ -99,8 +99,10 @@ def surface_offset(frame_offset: pin.SE3):
         (height, sx, sy), (x, y, yaw) = parts
         swing = pin.exp3(np.array([sx, sy, 0.0]))
         # turn about the tilted normal so that the x axis, seen from above, points at yaw
-        d = np.linalg.solve(swing[:2, :2], np.array([np.cos(yaw), np.sin(yaw)]))
-        psi = np.arctan2(d[1], d[0])
+        (a, b), (c, d) = swing[:2, :2]
+        cy, sy_ = np.cos(yaw), np.sin(yaw)
+        sign = 1.0 if a * d - b * c > 0 else -1.0  # cos(tilt): negative for a box tilted beyond 90 deg
+        psi = np.arctan2(sign * (a * sy_ - c * cy), sign * (d * cy - b * sy_))  # the block's inverse applied
         rotation = swing @ pin.utils.rotate("z", psi)
         return pin.SE3(rotation, np.array([x, y, height])) * tail
 

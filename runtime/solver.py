@@ -42,6 +42,12 @@ class ConstraintSet:
         done = {i for f in self.forms for i in f.indices}
         self.implicit = tuple(i for i in range(len(self.constraints)) if i not in done)
         self._moving = [f for f in self.forms if not f.constant]
+        self._constant_q = np.array(
+            sorted(i for f in self.forms if f.constant for i in range(f.q_slice.start, f.q_slice.stop)),
+            dtype=int,
+        )
+        self._constant_key: bytes | None = None
+        self._constant_out: np.ndarray | None = None
         self._outputs_v = np.array(
             sorted(v for f in self.forms for v in range(f.v_slice.start, f.v_slice.stop)), dtype=int
         )
@@ -116,7 +122,22 @@ class ConstraintSet:
 
     def _apply(self, q: np.ndarray, rhs, forms) -> np.ndarray | None:
         """q with the outputs of `forms` written (forward kinematics before each round), None when an output
-        leaves its joint's bounds."""
+        leaves its joint's bounds. The constant outputs depend on the rhs alone: kept from the last call
+        with the same rhs (every step of a path)."""
+        if forms is self.forms and self._constant_q.size:
+            key = b"".join(rhs[i].tobytes() for f in self.forms if f.constant for i in f.indices)
+            if key != self._constant_key:
+                self._constant_key = key
+                self._constant_out = self._write(q, rhs, [f for f in forms if f.constant])
+                if self._constant_out is not None:
+                    self._constant_out = q[self._constant_q].copy()
+            if self._constant_out is None:
+                return None
+            q[self._constant_q] = self._constant_out
+            forms = self._moving
+        return self._write(q, rhs, forms)
+
+    def _write(self, q: np.ndarray, rhs, forms) -> np.ndarray | None:
         current = None
         for f in forms:
             if f.kind == "pose" and f.round != current:
@@ -124,7 +145,7 @@ class ConstraintSet:
                 current = f.round
             f.apply(q, self.kin, rhs)
             out = q[f.q_slice]
-            if np.any(out < self.lower[f.q_slice] - 1e-9) or np.any(out > self.upper[f.q_slice] + 1e-9):
+            if (out < self.lower[f.q_slice] - 1e-9).any() or (out > self.upper[f.q_slice] + 1e-9).any():
                 return None
         return q
 

@@ -120,7 +120,9 @@ class _ToSyntax(lark.Transformer):
     def _name(self, token: Token, wildcard: bool = False) -> st.Name:
         span = self._span(token)
         if "*" in token and not wildcard:
-            raise self._error("'*' patterns are only allowed in grasp rules", span, "write the full name")
+            raise self._error(
+                "'*' patterns are only allowed in grasp rules and `lock`", span, "write the full name"
+            )
         return st.Name(tuple(token.split(".")), span)
 
     def _number(self, q: _Quantity, units: dict[str, float] | None, what: str) -> st.Number:
@@ -196,6 +198,9 @@ class _ToSyntax(lark.Transformer):
 
     def robot_config(self, meta, children) -> st.RobotConfig:
         return st.RobotConfig(self._name(children[0]), self._name(children[1]), self._span(meta))
+
+    def locked(self, meta, children) -> st.Locked:
+        return st.Locked(self._name(children[0], wildcard=True), self._span(meta))
 
     # -- grasps, probabilities, planner --
 

@@ -16,7 +16,7 @@ from .packages import package_dirs
 from .placements import objects, placements
 from .resolve_scene import ConfigurationBuilder
 from .resolved import GripperInfo, HandleInfo, ResolvedTask, SurfaceInfo
-from .robot_constraints import global_constraints
+from .robot_constraints import global_constraints, locked_joints
 from .rules import graph_spec
 from .settings import planner_settings
 
@@ -175,7 +175,7 @@ def resolve(task: st.TaskFile, visuals: bool = True) -> ResolvedTask:
     q_start = configs.start()
     _check_goal(task)
     template, free = configs.goal(q_start)
-    robot_wide = global_constraints(loaded, scene, q_start)
+    robot_wide = global_constraints(loaded, scene, q_start) + locked_joints(scene, configs.locked(), q_start)
     return ResolvedTask(
         task.path,
         task.text,

@@ -3,6 +3,8 @@ on surfaces; free-flyer bounds from the workspace."""
 
 from __future__ import annotations
 
+import fnmatch
+
 import numpy as np
 import pinocchio as pin
 
@@ -115,6 +117,56 @@ class ConfigurationBuilder:
             touched += list(range(target.idx_q, target.idx_q + j.nq))
         return touched
 
+    # -- locked joints -------------------------------------------------------------------------------------
+    def locked(self) -> dict[int, st.Locked]:
+        """Joint id → the `lock` statement locking it: robot joints of one degree of freedom, matched by
+        name or pattern (`lock baxter.*_finger_joint`)."""
+        for item in self.task.goal:
+            if isinstance(item, st.Locked):
+                raise CompileError(
+                    "`lock` belongs in the scene",
+                    item.span,
+                    "a locked joint keeps its start value all through the task: move the line into `scene`",
+                )
+        out: dict[int, st.Locked] = {}
+        for item in self.task.scene:
+            if isinstance(item, st.Locked):
+                for jid in self._locked_joints(item):
+                    out[jid] = item
+        return out
+
+    def _locked_joints(self, item: st.Locked) -> list[int]:
+        name = item.joint
+        robot = name.parts[0]
+        self._robot(st.Name((robot,), part_span(name, 0)))
+        prefix = f"{robot}/"
+        joints = [j[len(prefix) :] for j, *_ in self.scene.joints() if j.startswith(prefix)]
+        if len(name.parts) < 2:
+            raise CompileError(
+                f"{robot!r} is a robot, not a joint",
+                name.span,
+                f"write `lock {robot}.<joint>` (or a pattern: `lock {robot}.*_finger_joint`)",
+            )
+        pattern = ".".join(name.parts[1:])
+        one_dof = [j for j in joints if self.model.joints[self.scene.joint_id(prefix + j)].nv == 1]
+        matched = [j for j in one_dof if fnmatch.fnmatchcase(j, pattern)]
+        if matched:
+            return [self.scene.joint_id(prefix + j) for j in matched]
+        if pattern in joints:
+            j = self.model.joints[self.scene.joint_id(prefix + pattern)]
+            raise CompileError(
+                f"joint {name.text!r} has {j.nv} degrees of freedom: only a joint with one can be locked",
+                name.span,
+                "lock revolute, prismatic and continuous joints",
+            )
+        raise CompileError(
+            f"robot {robot!r} has no joint {pattern!r}"
+            if "*" not in pattern
+            else f"pattern {pattern!r} matches no joint of {robot!r}",
+            name.span,
+            names_hint("joint", pattern, one_dof),
+        )
+
     # -- objects on surfaces -------------------------------------------------------------------------------
     def _object_root(self, name: st.Name):
         obj = next((o for o in self.objects if o.name == name.text), None)
@@ -163,16 +215,31 @@ class ConfigurationBuilder:
     def _bound_roots(self, q: np.ndarray) -> None:
         """Free-flying objects and mobile robot bases move inside the workspace around surfaces and robots."""
         pin.framesForwardKinematics(self.model, self.data, q)
+        moving = {name for name, _, _ in self._moving_roots()}
         points = [
             self.data.oMf[self.scene.frame_id(s.frame)].act(np.array([x, y, 0.0]))
             for s in self.cat.surfaces.values()
+            if s.owner not in moving  # not a free object's own faces (placed later) nor a mobile base's
             for x, y in s.polygon
-        ]  # every surface's corners
-        points += [np.asarray(s.placement[:3]) for s in self.scene.specs if s.kind == "robot"]
-        for _, j, kind in self._moving_roots():  # where mobile bases and free-flying objects start
-            points.append(
-                q[j.idx_q : j.idx_q + 3] if kind == "freeflyer" else np.append(q[j.idx_q : j.idx_q + 2], 0.0)
-            )
+        ]  # the corners of the surfaces that stay where the scene puts them
+        points += [
+            np.asarray(s.placement[:3])
+            for s in self.scene.specs
+            if s.kind == "robot" and s.root_joint == "fixed"
+        ]
+        goal = q.copy()
+        self._place_robots(goal, self.task.goal)
+        kinds = {s.name: s.kind for s in self.scene.specs}
+        for name, j, kind in self._moving_roots():  # where mobile bases start and end
+            if kinds[name] != "robot":
+                continue  # objects rest on the surfaces above
+            for at in (q, goal):
+                xyz = (
+                    at[j.idx_q : j.idx_q + 3]
+                    if kind == "freeflyer"
+                    else np.append(at[j.idx_q : j.idx_q + 2], 0)
+                )
+                points.append(xyz)
         lo = np.min(points, axis=0) - WORKSPACE_MARGIN
         hi = np.max(points, axis=0) + WORKSPACE_MARGIN
         lower, upper = self.model.lowerPositionLimit.copy(), self.model.upperPositionLimit.copy()
@@ -196,10 +263,12 @@ class ConfigurationBuilder:
                 )
         return out
 
-    def _place_robots(self, q: np.ndarray) -> None:
-        """`<robot> at <pose>` for a robot with a free-flying or planar base sets its root coordinates."""
+    def _place_robots(self, q: np.ndarray, items) -> list[int]:
+        """`<robot> at <pose>` for a robot with a free-flying or planar base sets its root coordinates
+        (a planar base takes x, y and the yaw); returns the configuration indices set."""
         roots = {name: (j, kind) for name, j, kind in self._moving_roots()}
-        for item in self.task.scene:
+        touched = []
+        for item in items:
             if isinstance(item, st.Placed) and item.model.text in roots:
                 j, kind = roots[item.model.text]
                 pose = pose_to_se3(pose_of(item.pose))
@@ -213,6 +282,8 @@ class ConfigurationBuilder:
                         np.cos(yaw),
                         np.sin(yaw),
                     )
+                touched += list(range(j.idx_q, j.idx_q + j.nq))
+        return touched
 
     # -- the two configurations ----------------------------------------------------------------------------
     def _apply(self, q: np.ndarray, items) -> list[int]:
@@ -235,7 +306,7 @@ class ConfigurationBuilder:
                 )
         q = pin.neutral(self.model)
         self._apply(q, self.task.scene)
-        self._place_robots(q)
+        self._place_robots(q, self.task.scene)
         self._bound_roots(q)
         self.start_rests = {}
         for item in self.task.scene:
@@ -246,17 +317,22 @@ class ConfigurationBuilder:
     def goal(self, q_start: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         template = q_start.copy()
         touched = set(self._apply(template, self.task.goal))
+        touched |= set(self._place_robots(template, self.task.goal))
+        kinds = {s.name: s.kind for s in self.scene.specs}
+        mobile = {name for name, _, _ in self._moving_roots() if kinds[name] == "robot"}
         self.goal_rests = dict(self.start_rests)
         for item in self.task.goal:
             if isinstance(item, st.OnSurface):
                 self.goal_rests[item.object.text] = self._place(template, item)
             elif isinstance(item, st.RobotConfig) and item.config is None:
                 self._robot(item.robot)
-            elif isinstance(item, st.Placed):
+            elif isinstance(item, st.Placed) and item.model.text not in mobile:
+                name = item.model.text
                 raise CompileError(
-                    "a goal places objects on surfaces (`<object> on <surface> at (x, y)`)",
+                    f"{name!r} cannot be given a pose in the goal: only a mobile robot's base can",
                     item.span,
-                    "or sets joint values (`door.hinge = 70 deg`)",
+                    f"an object rests on a surface: `{name} on <model>.<surface> at (x, y) [yaw a]`; "
+                    "a joint takes a value: `door.hinge = 70 deg`",
                 )
         free = np.zeros(self.model.nq, dtype=bool)
         for spec in self.scene.specs:
@@ -266,7 +342,26 @@ class ConfigurationBuilder:
                 if name.startswith(spec.prefix):
                     for k in range(iq, iq + nq):
                         free[k] = k not in touched
+        for jid, lock in self.locked().items():
+            j = self.model.joints[jid]
+            at = slice(j.idx_q, j.idx_q + j.nq)
+            free[at] = False
+            if not np.allclose(template[at], q_start[at], atol=1e-9):
+                self._locked_in_goal(jid, lock)
         return template, free
+
+    def _locked_in_goal(self, jid: int, lock: st.Locked):
+        """The error for a goal that moves a locked joint, at the goal statement that does."""
+        name = self.model.names[jid].replace("/", ".", 1)
+        idx_q = self.model.joints[jid].idx_q
+        for item in self.task.goal:
+            if idx_q in self._apply(pin.neutral(self.model), [item]):
+                raise CompileError(
+                    f"{name} is locked (line {lock.span.line}): the goal cannot move it",
+                    item.span,
+                    f"remove this value, or the `lock {lock.joint.text}` line",
+                )
+        raise AssertionError("a locked joint moved by no goal statement")
 
 
 def _written(text: str, span: Span) -> str:

@@ -5,7 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from leafwise.runtime.constraints import CenterOfMass, Constraint, Kinematics, Level, RelativePose
+from leafwise.runtime.constraints import (
+    CenterOfMass,
+    Constraint,
+    Kinematics,
+    Level,
+    LockedJoint,
+    RelativePose,
+)
 
 from .affordances import Robot
 from .errors import CompileError, names_hint
@@ -54,4 +61,18 @@ def global_constraints(loaded: dict, scene, q_start: np.ndarray) -> tuple[Constr
                 com = CenterOfMass(name, scene.model, _root_joint(scene, robot), ref, c.mask())
                 com.rhs = com.value(kin)
                 out.append(com)
+    return tuple(out)
+
+
+def locked_joints(scene, joints, q_start: np.ndarray) -> tuple[LockedJoint, ...]:
+    """A fixed LockedJoint per joint the task locks (`lock baxter.head_pan`), at its start value."""
+    kin = Kinematics(scene.model)
+    kin.update(q_start, jacobians=False)
+    out = []
+    for jid in sorted(joints):
+        lock = LockedJoint(
+            f"locked {scene.model.names[jid].replace('/', '.', 1)}", scene.model, jid, leaf=False
+        )
+        lock.rhs = lock.value(kin)
+        out.append(lock)
     return tuple(out)

@@ -82,7 +82,15 @@ class RobotConfig:
     span: Span
 
 
-SceneItem = Placed | OnSurface | JointValue | RobotConfig
+@dataclass(frozen=True)
+class Locked:
+    """`lock <robot>.<joint pattern>`: the joints keep their start value all through the task."""
+
+    joint: Name
+    span: Span
+
+
+SceneItem = Placed | OnSurface | JointValue | RobotConfig | Locked
 
 
 @dataclass(frozen=True)

@@ -236,9 +236,11 @@ class PlacementComplement(_SurfaceRelative):
 
 
 class LockedJoint(Constraint):
-    """A joint's value kept (leaf-parameterised): 1-dof revolute/prismatic, or the angle of a continuous joint."""
+    """A joint's value kept: 1-dof revolute/prismatic, or the angle of a continuous joint. Leaf-parameterised
+    (an articulated object's joint while nothing holds it) or, with leaf=False, fixed at `rhs` (a robot
+    joint the task locks)."""
 
-    def __init__(self, name: str, model: pin.Model, joint: int):
+    def __init__(self, name: str, model: pin.Model, joint: int, leaf: bool = True):
         j = model.joints[joint]
         self.idx_q, self.idx_v, self.nq = j.idx_q, j.idx_v, j.nq
         if j.nv != 1 or j.nq not in (1, 2):
@@ -246,7 +248,7 @@ class LockedJoint(Constraint):
         self.dim = 1
         if self.nq == 2:
             self.angular_rows = (0,)
-        super().__init__(name, leaf=True)
+        super().__init__(name, leaf=leaf)
         self.nv = model.nv
 
     def value(self, kin: Kinematics) -> np.ndarray:

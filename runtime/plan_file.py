@@ -1,7 +1,9 @@
 """The plan file `leafwise.plan/1`: build it from a PlanResult, write it atomically, read it back.
 
 Beyond DESIGN's keys, each segment carries `allowed_contacts`: the sorted [geometry_a, geometry_b] pairs
-its edge lets touch (fingers on the held object, an object on its table), so `plan verify` knows them.
+its edge lets touch (fingers on the held object, an object on its table), so `plan verify` knows them;
+`rests`, the objects resting along it and their supports; a joint the task locks has `locked` (its
+coordinates, kept all along).
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .constraints import PlacementComplement
+from .constraints import LockedJoint, PlacementComplement
 from .roadmap import Segment
 
 FORMAT = "leafwise.plan/1"
@@ -69,6 +71,18 @@ def _rests(model, edge) -> list[dict]:
     return sorted(out, key=lambda r: r["object"])
 
 
+def _joints(scene, global_constraints, q_start) -> list[dict]:
+    """[{name, nq}] in configuration order; a joint the task locks also has `locked`: its coordinates."""
+    locked = {c.idx_q for c in global_constraints if isinstance(c, LockedJoint) and not c.leaf}
+    out = []
+    for name, iq, nq, _ in scene.joints():
+        entry = {"name": name, "nq": int(nq)}
+        if iq in locked:
+            entry["locked"] = [float(v) for v in q_start[iq : iq + nq]]
+        out.append(entry)
+    return out
+
+
 def _segment(model, segment: Segment) -> dict:
     edge = segment.edge
     contacts = sorted(sorted(pair) for pair in edge.allowed_contacts)
@@ -98,7 +112,7 @@ def plan_to_json(problem, result, task_path: str, task_text: str, seed: int) -> 
             "models": [spec.to_json() for spec in scene.specs],
             "package_dirs": [str(d) for d in scene.package_dirs],
         },
-        "joints": [{"name": name, "nq": int(nq)} for name, _, nq, _ in scene.joints()],
+        "joints": _joints(scene, problem.graph.global_constraints, problem.q_start),
         "segments": [_segment(scene.model, s) for s in result.segments],
     }
 

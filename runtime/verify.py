@@ -18,6 +18,7 @@ JOIN_TOL = 1e-6  # [rad or m] between the last configuration of a segment and th
 STILL_TOL = 1e-6  # [rad or m] motion of an object nobody holds (tangent space: q and -q are equal)
 GRASP_TOL = 1e-3  # on log6 of the gripper-handle error, per unmasked row [m or rad]
 PENETRATION = 1e-3  # [m] accepted penetration depth between geometries
+LOCKED_TOLERANCE = 1e-6  # [rad or m] a locked joint's drift from its value
 
 
 class _Verifier:
@@ -40,6 +41,7 @@ class _Verifier:
             a, b = self.geom.geometryObjects[cp.first].name, self.geom.geometryObjects[cp.second].name
             self.pair_index[(a, b)] = self.pair_index[(b, a)] = k
         self._geometry_datas: dict[frozenset, pin.GeometryData] = {}
+        self.locked: list[tuple[str, slice, np.ndarray]] = []
         self.checked = {"segments": 0, "configurations": 0, "collision_checks": 0, "grasp_checks": 0}
 
     # -- the plan ------------------------------------------------------------------------------------------
@@ -50,6 +52,12 @@ class _Verifier:
             self.problems.add(
                 "joints", f"the plan lists {_joint_text(found)}, the model has {_joint_text(expected)}"
             )
+            return
+        self.locked = [  # (name, configuration slice, value) of the joints the task locks
+            (j["name"], slice(iq, iq + nq), np.asarray(j["locked"], dtype=float))
+            for j, (_, iq, nq, _) in zip(joints, self.scene.joints(), strict=True)
+            if j.get("locked") is not None
+        ]
 
     def segments(self, segments: list) -> None:
         previous = None
@@ -79,11 +87,19 @@ class _Verifier:
                 self.continuity(at, qs[k - 1], q)
             self.collisions(at, q, gd)
             self.grasps(at, grasps)
+            self.kept_locked(at, q)
         self.still(where, seg["grasps"], qs, seg.get("rests", []))
         self.checked["segments"] += 1
         self.checked["configurations"] += len(qs)
 
     # -- per configuration ---------------------------------------------------------------------------------
+    def kept_locked(self, at: str, q: np.ndarray) -> None:
+        for name, where, value in self.locked:
+            if np.max(np.abs(q[where] - value)) > LOCKED_TOLERANCE:
+                self.problems.add(
+                    "locked", f"{at}: locked joint {name} at {q[where].tolist()}, not {value.tolist()}"
+                )
+
     def limits(self, at: str, q: np.ndarray) -> bool:
         if not np.all(np.isfinite(q)):
             self.problems.add("limits", f"{at}: non-finite coordinates")

@@ -187,3 +187,50 @@ def test_verify_of_an_unsolved_plan_says_so_and_exits_1(tmp_path, capsys):
     capsys.readouterr()
     assert main(["verify", str(out)]) == 1
     assert "unsolved" in capsys.readouterr().err
+
+
+# ---- locked joints ------------------------------------------------------------------------------------
+
+
+def _offset(data: dict, name: str) -> int:
+    offset = 0
+    for joint in data["joints"]:
+        if joint["name"] == name:
+            return offset
+        offset += joint["nq"]
+    raise AssertionError(f"the plan has no {name}")
+
+
+BAXTER_1_BOX = SPECS.parent / "bench" / "problems" / "baxter_1_boxes.task"  # locks the fingers and the head
+
+
+@pytest.fixture(scope="module")
+def locked_plan(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("locked") / "p.json"
+    assert main([str(BAXTER_1_BOX), "--time-limit", "30", "--out", str(out), *QUICK]) == 0
+    return out
+
+
+def test_a_locked_joint_keeps_its_start_value_all_along_the_plan(locked_plan):
+    data = json.loads(locked_plan.read_text(encoding="utf-8"))
+    locked = {j["name"]: j["locked"] for j in data["joints"] if "locked" in j}
+    assert locked == {
+        "baxter/head_pan": [0.0],
+        "baxter/l_gripper_l_finger_joint": [0.02],
+        "baxter/l_gripper_r_finger_joint": [-0.02],
+        "baxter/r_gripper_l_finger_joint": [0.02],
+        "baxter/r_gripper_r_finger_joint": [-0.02],
+    }
+    for name, (value,) in locked.items():
+        i = _offset(data, name)
+        values = [q[i] for s in data["segments"] for q in s["configurations"]]
+        assert values and max(abs(v - value) for v in values) < 1e-9, name
+
+
+def test_verify_of_a_plan_that_moves_a_locked_joint_exits_1(capsys, locked_plan, tmp_path):
+    data = json.loads(locked_plan.read_text(encoding="utf-8"))
+    data["segments"][0]["configurations"][-1][_offset(data, "baxter/head_pan")] += 0.01
+    tampered = tmp_path / "tampered.json"
+    tampered.write_text(json.dumps(data), encoding="utf-8")
+    code, _, err = run(capsys, "verify", tampered)
+    assert code == 1 and "locked joint baxter/head_pan" in err

@@ -193,6 +193,12 @@ def test_keywords_are_names_where_a_keyword_cannot_appear():
     assert task.scene[1].surface.parts == ("rack", "at")
 
 
+def test_lock_takes_a_joint_or_a_pattern_and_a_name_may_start_with_lock():
+    task = parse_task("scene {\n    lock pr2.*_finger_joint\n    locker at (0, 0, 0)\n}\n", "a.task")
+    assert isinstance(task.scene[0], st.Locked) and task.scene[0].joint.parts == ("pr2", "*_finger_joint")
+    assert task.scene[1].model.text == "locker"
+
+
 def test_wildcards_may_be_part_of_a_name_part():
     task = parse_task("grasps { allow *.gripper grasps box.h* }", "a.task")
     assert task.rules[0].handle.parts == ("box", "h*")

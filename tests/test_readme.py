@@ -49,7 +49,9 @@ def test_readme_run_output_is_what_plan_prints(tmp_path: Path, capsys):
     from leafwise.cli.main import main
 
     shown = next(body for _, body in BLOCKS if body.startswith("solved in"))
-    code = main([str(ROOT / "specs" / "ur5_pick_place.task"), "--out", str(tmp_path / "ur5_pick_place.plan.json")])
+    code = main(
+        [str(ROOT / "specs" / "ur5_pick_place.task"), "--out", str(tmp_path / "ur5_pick_place.plan.json")]
+    )
     printed = capsys.readouterr().out
     assert code == 0
 

@@ -129,6 +129,15 @@ GOLDEN_CASES = {
     "free_of_an_unknown_robot": (task(goal="    box on table.top at (-0.1, 0.25)\n    ur6 free"),),
     "free_of_an_object": (task(goal="    box on table.top at (-0.1, 0.25)\n    box free"),),
     "unknown_object_on_a_surface": (task(scene=f"{ARM}\n{BOX}\n    crate on table.top at (0, 0)"),),
+    # locked joints
+    "lock_in_the_goal": (task(goal=f"{GOAL}\n    lock ur5.wrist_3_joint"),),
+    "lock_of_an_unknown_joint": (task(scene=f"{ARM}\n    lock ur5.wrist_4_joint\n{BOX}"),),
+    "lock_pattern_matching_nothing": (task(scene=f"{ARM}\n    lock ur5.*_finger_joint\n{BOX}"),),
+    "lock_of_a_robot_not_a_joint": (task(scene=f"{ARM}\n    lock ur5\n{BOX}"),),
+    "lock_of_an_object_joint": (task(scene=f"{ARM}\n    lock box.root_joint\n{BOX}"),),
+    "goal_moves_a_locked_joint": (
+        task(scene=f"{ARM}\n    lock ur5.wrist_*\n{BOX}", goal=f"{GOAL}\n    ur5.wrist_2_joint = 0"),
+    ),
     # values
     "joint_value_outside_limits": (task(scene=f"{ARM}\n    ur5.elbow_joint = 400 deg\n{BOX}"),),
     "joint_value_on_a_free_flying_root": (task(scene=f"{ARM}\n    box.root_joint = 0\n{BOX}"),),

@@ -40,3 +40,24 @@ def test_same_seed_gives_the_same_search(spec: Path):
     assert [s.configurations.tolist() for s in runs[0].segments] == [
         s.configurations.tolist() for s in runs[1].segments
     ]
+
+
+def test_a_goal_can_place_a_mobile_base_and_the_workspace_covers_both_ends(tmp_path: Path):
+    pr2_door = Path(__file__).parent.parent / "specs" / "pr2_door.task"
+    text = pr2_door.read_text(encoding="utf-8").replace(
+        "    pr2 free\n", "    pr2 at (0.3, 0.9, 0) rpy (0, 0, 90 deg)\n"
+    )
+    spec = pr2_door.parent / ".goal_base.task"  # beside specs/affordances, which it imports
+    spec.write_text(text, encoding="utf-8")
+    try:
+        resolved = compile_task(spec, visuals=False).resolved
+    finally:
+        spec.unlink()
+    model = resolved.scene.model
+    j = model.joints[resolved.scene.joint_id("pr2/root_joint")]
+    base = slice(j.idx_q, j.idx_q + 4)  # x, y, cos, sin of a planar joint
+    assert resolved.goal_template[base] == pytest.approx([0.3, 0.9, 0.0, 1.0], abs=1e-12)
+    assert not resolved.goal_free[base].any()
+    assert resolved.goal_free.any()  # the arms stay free
+    lower, upper = model.lowerPositionLimit[base][:2], model.upperPositionLimit[base][:2]
+    assert (lower <= [0.1, 0.9]).all() and (upper >= [0.3, 1.25]).all()

@@ -139,6 +139,11 @@ class GraphBuilder:
         surface = next((s for o, s in a.rests if o == obj), None)  # None: held already, or articulated
         ca, cb, both = sa.allowed_contacts, sb.allowed_contacts, sa.allowed_contacts | sb.allowed_contacts
         pa, pb = self.path(a), self.path(b)
+        # A handle with free rows (a ball turning about the approach axis): the approach keeps the grasp
+        # complement where the pregrasp leaves it (0), so every grasp lands in the same leaf of the
+        # holding state instead of one per leftover projection error.
+        complement = self.factory.grasp_complement(g, h)
+        approach = pa + (complement,) if complement is not None else pa
         pre = State(
             f"{g} pregrasps {h} | {sa.name}",
             self.fixed(a) + (self.factory.pregrasp(g, h),),
@@ -171,12 +176,12 @@ class GraphBuilder:
             vertical = pb + (self.factory.placement_complement(obj, surface),)  # the lift keeps x, y, yaw
             steps = [
                 (pre, pa, ca, sa.grasps, "", "retreat"),
-                (inter, pa, both, sa.grasps, "grasp", "open"),
+                (inter, approach, both, sa.grasps, "grasp", "open"),
                 (lifted, vertical, both, sb.grasps, "lift", "place"),
                 (sb, pb, cb, sb.grasps, "hold", ""),
             ]
         else:
-            steps = [(pre, pa, ca, sa.grasps, "", "retreat"), (sb, pa, both, sa.grasps, "grasp", "")]
+            steps = [(pre, pa, ca, sa.grasps, "", "retreat"), (sb, approach, both, sa.grasps, "grasp", "")]
         self.waypoints += [st for st, *_ in steps[:-1]]
         suffix = f" | {sa.name}" if sa.name != "free" else ""
         grasp_name, release_name = f"{g} grasps {h}{suffix}", f"{g} releases {h}{suffix}"

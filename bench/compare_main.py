@@ -46,7 +46,11 @@ HPP_PACKAGES = (
     "numpy",
 )
 # leafwise specs of the problems bench/hpp/ covers (for the record; the task run is the one the script writes)
-SPECS = {"ur5_box": "specs/ur5_pick_place.task", "door": "specs/door.task"}
+SPECS = {"ur5_box": "specs/ur5_pick_place.task", "door": "specs/door.task"} | {
+    f"baxter_{k}_boxes": f"bench/problems/baxter_{k}_boxes.task" for k in (1, 2, 3)
+}
+# the HPP side of a problem: bench/hpp/<problem>.py, unless named here (script, arguments)
+HPP_SCRIPTS = {f"baxter_{k}_boxes": ("baxter_boxes.py", "--boxes", str(k)) for k in (1, 2, 3)}
 
 
 @dataclass(frozen=True)
@@ -124,8 +128,14 @@ def hpp_versions(python: str) -> dict:
         return {"error": str(e)}
 
 
+def hpp_script(problem: str) -> list[str]:
+    """The HPP script of `problem` and its arguments (before --seed ... or --write-leafwise-task)."""
+    script, *args = HPP_SCRIPTS.get(problem, (f"{problem}.py",))
+    return [str(HPP_DIR / script), *args]
+
+
 def run_hpp(python: str, problem: str, seed: int, time_limit_s: float, log: Path) -> HppRun:
-    cmd = [python, str(HPP_DIR / f"{problem}.py"), "--seed", str(seed), "--time-limit", f"{time_limit_s:g}"]
+    cmd = [python, *hpp_script(problem), "--seed", str(seed), "--time-limit", f"{time_limit_s:g}"]
     p = _run_process(cmd, time_limit_s * GRACE_FACTOR + GRACE_S, log)
     result, error = {}, ""
     for line in reversed(log.read_text(errors="replace").splitlines()):
@@ -156,6 +166,10 @@ def run_hpp(python: str, problem: str, seed: int, time_limit_s: float, log: Path
         }
         error = f"path check failed: {bad}"
     return HppRun(seed, status, p.exit_code, p.wall_time_s, p.cpu_time_s, p.peak_rss_mb, result, error)
+
+
+def _relative(cmd: list[str]) -> list[str]:
+    return [str(Path(c).relative_to(REPO)) if c.startswith(str(REPO)) else c for c in cmd]
 
 
 def leafwise_setup(task: Path) -> dict:
@@ -217,8 +231,8 @@ def main(argv=None) -> int:
     args = _parser().parse_args(argv)
     problems = [p.strip() for p in args.problems.split(",") if p.strip()]
     for p in problems:
-        if not (HPP_DIR / f"{p}.py").exists():
-            raise SystemExit(f"no HPP side for {p}: bench/hpp/{p}.py")
+        if not Path(hpp_script(p)[0]).exists():
+            raise SystemExit(f"no HPP side for {p}: {Path(hpp_script(p)[0]).relative_to(REPO)}")
     python = hpp_python(args.hpp_python)
     work = args.work_dir
     work.mkdir(parents=True, exist_ok=True)
@@ -230,9 +244,7 @@ def main(argv=None) -> int:
     results = {}
     for problem in problems:
         task = work / f"{problem}.task"
-        subprocess.run(
-            [sys.executable, str(HPP_DIR / f"{problem}.py"), "--write-leafwise-task", str(task)], check=True
-        )
+        subprocess.run([sys.executable, *hpp_script(problem), "--write-leafwise-task", str(task)], check=True)
         plans = work / problem
         plans.mkdir(exist_ok=True)
         started, t0 = datetime.now().isoformat(timespec="seconds"), time.perf_counter()
@@ -269,7 +281,7 @@ def main(argv=None) -> int:
                 total_time_s=total,
                 first_seed=args.first_seed,
                 command=command,
-                tasks={"leafwise": str(task), "hpp": f"bench/hpp/{problem}.py"},
+                tasks={"leafwise": str(task), "hpp": shlex.join(_relative(hpp_script(problem)))},
             )
         )
         print(compare_report.text_table(problem, pairs), flush=True)

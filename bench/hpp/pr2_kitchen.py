@@ -1,0 +1,181 @@
+"""HPP (pyhpp 9) side of bench/problems/pr2_kitchen.task: a PR2 carries a box across a kitchen.
+
+    python bench/hpp/pr2_kitchen.py --seed 1 --time-limit 30
+
+Prints one JSON line (see bench/hpp/common.py). Runs in an environment with the `bench` extra; it does not
+import leafwise. The problem is HPP's pr2-manipulation-kitchen (hpp-python tests/benchmarks, after
+hpp_tutorial's PR2 manipulation tutorial) on leafwise's own scene: the kitchen of primitive shapes
+specs/models/kitchen.urdf (laid out like hpp_tutorial's kitchen_area, in its frame; its two contact
+surfaces transcribed from bench/problems/affordances/kitchen.yaml into bench/hpp/models/kitchen.srdf), the
+4 cm box of specs/models/box.urdf (bench/hpp/models/box.srdf) and the PR2 of example-robot-data on a planar
+root joint with the grippers of pr2_manipulation.srdf. As in HPP's problem: the left gripper alone grasps,
+its two finger joints are locked at 0.5 on the whole graph, the robot's goal is back at its start with the
+torso down and both arms lowered (shoulder lift 0.5, elbow -0.5).
+
+Differences from the leafwise run that a reader of the numbers must keep in mind:
+- the goal is one configuration. leafwise's task says `pr2 free`; `--write-leafwise-task PATH` writes it with
+  every PR2 joint fixed to HPP's goal, but the planar base stays free there: a leafwise goal cannot fix a
+  mobile base (`<robot> at` is a scene statement, a goal's joint values take one-coordinate joints only), so
+  leafwise may end anywhere in the bounds while HPP must drive back to its start.
+- the world's origin is the PR2's start, kitchen_area's (-3.2, -4) (the task's `kitchen at (3.2, 4, 0)`),
+  and the base and box bounds are leafwise's (the surfaces and start positions, 1 m around: kitchen x in
+  [-6.26, -1.13], y in [-6.62, -2.2]), not HPP's [-5, -2] x [-5.2, -2.7].
+- the graphs differ in shape: HPP's factory puts both surfaces in one placement constraint (one `free` state:
+  the box on either surface), leafwise makes one state per surface (box on the table, box on the counter).
+- the finger lock is a LockedJoint here, two robot constraints of affordances/kitchen_pr2.yaml there (each
+  finger's rotation relative to the palm, their value kept from the start: the same 0.5).
+- as for ur5_box: HPP's edges validate with a 0.05 discretised check, so common.check_path re-checks the
+  path; no path optimisation; planning alone is timed; nodes are HPP's roadmap nodes.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import common
+
+TASK = common.REPO / "bench/problems/pr2_kitchen.task"
+KITCHEN_AT = (3.2, 4.0, 0.0)  # `kitchen at (3.2, 4, 0)`: kitchen_area's (-3.2, -4) is the world's origin
+GRIPPER = "pr2/l_gripper"
+SURFACES = ["kitchen/table_top", "kitchen/sink_counter"]
+# HPP's problem locks the left gripper's two finger joints open, on the whole graph.
+FINGERS = {"l_gripper_l_finger_joint": 0.5, "l_gripper_r_finger_joint": 0.5}
+# The PR2 at the start: base at the origin facing +x (the table), torso up 0.2, every other joint 0 (the
+# arms stretched out forward), the locked fingers; at the goal: the same base, torso down, both arms lowered.
+START = {"torso_lift_joint": 0.2, **FINGERS}
+GOAL = {"l_shoulder_lift_joint": 0.5, "l_elbow_flex_joint": -0.5, "r_shoulder_lift_joint": 0.5,
+        "r_elbow_flex_joint": -0.5, **FINGERS}
+BASE = [0.0, 0.0, 1.0, 0.0]  # x, y, cos(yaw), sin(yaw)
+# Box root poses [x y z qx qy qz qw], yaw 0 in the kitchen (the task's `yaw 90 deg`: measured in the frame of
+# the box's bottom face, turned -90 deg from the box's own). On the table top (z = 0.73) at kitchen
+# (-2.5, -4) (`at (-0.1, -0.03)` from the top's centre (-2.4, -3.97)); on the sink counter (z = 0.852) at
+# kitchen (-4.8, -4.8) (`at (0.2, -0.18)` from (-5.0, -4.62)); the box's centre is 2 cm above its bottom.
+# (Read off a leafwise plan's first and last configurations.)
+BOX_START = [0.7, 0.0, 0.75, 0.0, 0.0, 0.0, 1.0]
+BOX_GOAL = [-1.6, -0.8, 0.872, 0.0, 0.0, 0.0, 1.0]
+# The bounds leafwise computes (the surfaces' corners, the robots' placements and the start positions of the
+# base and the box, 1 m around; read off the compiled task): the base's x, y and the box's x, y, z.
+XY_BOUNDS = [-3.06, 2.07, -2.62, 1.8]
+PR2_BOUNDS = XY_BOUNDS + [-1.0001, 1.0001] * 2
+BOX_BOUNDS = XY_BOUNDS + [-1.02, 1.852] + [-1.0001, 1.0001] * 4
+GRASP_STATE = f"{GRIPPER} grasps box/top"
+BOX_STILL = 1e-4  # [m, quaternion units] a change of the box's pose smaller than this is no move
+# The factory creates the loop (transit) transitions with weight 0; HPP's problem gives both weight 1.
+LOOPS = ("Loop | f", "Loop | 0-0")
+
+
+def build():
+    """The device, problem and constraint graph; the times of the model loading and of the graph."""
+    import numpy as np
+    from pinocchio import SE3
+    from pyhpp.constraints import LockedJoint
+    from pyhpp.manipulation import Device, Graph, Problem
+    from pyhpp.manipulation.constraint_graph_factory import ConstraintGraphFactory
+    from pyhpp.manipulation.urdf import loadModel
+
+    t0 = time.perf_counter()
+    robot = Device("pr2-kitchen")
+    erd = f"{common.ERD}/pr2_description"
+    loadModel(robot, 0, "pr2", "planar", f"{erd}/urdf/pr2.urdf", f"{erd}/srdf/pr2_manipulation.srdf",
+              SE3.Identity())
+    loadModel(robot, 0, "box", "freeflyer", str(common.REPO / "specs/models/box.urdf"),
+              str(common.MODELS / "box.srdf"), SE3.Identity())
+    loadModel(robot, 0, "kitchen", "anchor", str(common.REPO / "specs/models/kitchen.urdf"),
+              str(common.MODELS / "kitchen.srdf"), SE3(np.identity(3), np.array(KITCHEN_AT)))
+    robot.setJointBounds("pr2/root_joint", PR2_BOUNDS)
+    robot.setJointBounds("box/root_joint", BOX_BOUNDS)
+    load_time = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    problem = Problem(robot)
+    graph = Graph("graph", robot, problem)
+    graph.errorThreshold(1e-4)
+    graph.maxIterations(40)
+    factory = ConstraintGraphFactory(graph)
+    factory.setGrippers([GRIPPER])
+    factory.environmentContacts(SURFACES)
+    factory.setObjects(["box"], [["box/top"]], [["box/bottom"]])
+    factory.generate()
+    graph.addNumericalConstraintsToGraph(
+        [LockedJoint(robot, f"pr2/{n}", np.array([v])) for n, v in FINGERS.items()])
+    for name in LOOPS:
+        graph.setWeight(graph.getTransition(name), 1)
+    common.configure(robot, problem, graph)
+    graph_time = time.perf_counter() - t0
+    return robot, problem, graph, {"load_time_s": load_time, "graph_time_s": graph_time}
+
+
+def _q(robot, joints: dict[str, float], box):
+    """The neutral configuration with the base at BASE, the PR2's `joints` set and the box at `box`."""
+    import numpy as np
+
+    q = np.array(robot.currentConfiguration(), dtype=float)  # neutral: continuous joints at (1, 0)
+    rank = robot.rankInConfiguration
+    if rank["pr2/root_joint"] != 0 or rank["box/root_joint"] != robot.configSize() - 7:
+        raise RuntimeError(f"unexpected configuration layout {dict(rank)}")
+    q[0:4] = BASE
+    for name, v in joints.items():
+        q[rank[f"pr2/{name}"]] = v
+    q[-7:] = box
+    return q
+
+
+def configurations(robot, graph):
+    """Start and goal, projected onto the `free` state (the box on either surface). HPP's placement keeps a
+    0.1 mm gap between the faces, so the projection lifts the box by about that."""
+    return [common.in_state(graph, "free", _q(robot, joints, box))
+            for joints, box in ((START, BOX_START), (GOAL, BOX_GOAL))]
+
+
+def extra_check(robot, graph, path, q_init, q_goal) -> dict:
+    """The finger lock held all along (both joints at 0.5), and the box moved only while the gripper held it:
+    between two samples (21 per elementary path) where its pose changed by more than BOX_STILL, both satisfy
+    the grasp state's constraints (a box at rest drifts by up to ~1e-6 as the projector re-projects it)."""
+    import numpy as np
+
+    rank = robot.rankInConfiguration
+    fingers = [rank[f"pr2/{n}"] for n in FINGERS]
+    grasp = graph.getState(GRASP_STATE)
+    finger_error = 0.0
+    moved_unheld = held_moves = 0
+    for sub in common.leaves(path):
+        r = sub.paramRange()
+        qs = [sub.eval(t)[0] for t in np.linspace(r.first, r.second, 21)]
+        finger_error = max(finger_error, max(float(np.max(np.abs(q[fingers] - 0.5))) for q in qs))
+        for a, b in zip(qs[:-1], qs[1:], strict=True):
+            if np.linalg.norm(b[-7:] - a[-7:]) > BOX_STILL:
+                if graph.getConfigErrorForState(grasp, a)[1] and graph.getConfigErrorForState(grasp, b)[1]:
+                    held_moves += 1
+                else:
+                    moved_unheld += 1
+    ok = finger_error < 1e-6 and moved_unheld == 0 and held_moves > 0
+    return {"valid": ok, "finger_lock_error": finger_error, "box_moves_unheld": moved_unheld,
+            "box_moves_held": held_moves}
+
+
+def write_leafwise_task(out):
+    """The leafwise task with `pr2 free` replaced by HPP's goal for every PR2 joint (all but the base, which
+    a leafwise goal cannot fix), imports made absolute."""
+    common.leafwise_task_with_fixed_robot(
+        TASK, out, "pr2", _goal_joints(), "bench/hpp/pr2_kitchen.py",
+        "HPP's goal, the PR2's joints fixed (its planar base stays free: a goal cannot fix it).")
+
+
+def _goal_joints() -> dict[str, float]:
+    """Every PR2 joint with one degree of freedom, at HPP's goal value (0 unless GOAL says otherwise)."""
+    arm = ("shoulder_pan_joint", "shoulder_lift_joint", "upper_arm_roll_joint", "elbow_flex_joint",
+           "forearm_roll_joint", "wrist_flex_joint", "wrist_roll_joint")
+    finger = ("finger_joint", "finger_tip_joint", "parallel_root_joint")
+    arms = [f"{s}_{j}" for s in "lr" for j in arm]
+    fingers = [f"{s}_gripper_{f}_{j}" for s in "lr" for f in "lr" for j in finger]
+    names = ["torso_lift_joint", "head_pan_joint", "head_tilt_joint", "laser_tilt_mount_joint", *arms,
+             *fingers]
+    return {n: GOAL.get(n, 0.0) for n in names}
+
+
+PROBLEM = common.Problem("pr2_kitchen", __doc__.splitlines()[0], build, configurations, write_leafwise_task,
+                         extra_check)
+
+if __name__ == "__main__":
+    sys.exit(common.run(PROBLEM))

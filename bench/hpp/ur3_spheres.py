@@ -1,0 +1,227 @@
+"""HPP (pyhpp 9) side of bench/problems/ur3_spheres.task: a UR3 swaps two 4 cm balls on a table.
+
+    python bench/hpp/ur3_spheres.py --seed 1 --time-limit 60
+
+Prints one JSON line (see bench/hpp/common.py). Runs in an environment with the `bench` extra (hpp-python,
+hpp-manipulation, ... on pin 4.1.0 / coal 3.0.3); it does not import leafwise. HPP's own benchmark of this
+problem is hpp-python's tests/benchmarks/ur3-spheres.py (a UR3 at the origin of a ground plane, the balls of
+hpp-environments' construction_set at x = 0.2 and 0.3 m, swapped). Here the scene is the leafwise task's,
+with leafwise's own models (specs/models/sphere.urdf, specs/models/table.urdf) and HPP semantics for the
+balls and the table transcribed from bench/problems/affordances/ into bench/hpp/models/*.srdf: the UR3
+stands at the centre of the table top (0.75 m), which plays the ground, the balls at the benchmark's spots
+from its base. One gripper, so the swap needs a third spot: one ball is put down elsewhere meanwhile.
+
+Placement: the HPP benchmark's, not the factory's contact-based one. A ball rests when its root is at the
+table's height (z, roll, pitch fixed; a 0.1 mm gap above the top, as HPP's contact placement leaves), the
+leaf its x, y, yaw; their explicit combination (a LockedJoint) is registered with the graph, and the lifting
+edges (`f_23`, `0-i_32`, grasp at rest <-> preplacement) keep the ball's x, y, yaw, i.e. lift and set it
+down vertically, as leafwise's `lift` and `place` edges do. With the factory's ConvexShapeContact placement
+(`environmentContacts(["table/top"])` and the balls' `bottom` squares, as bench/hpp/ur5_box.py does), HPP
+solves a single ball move (seed 1: 1.3 s) but not the swap: 0 of seeds 1-3 in 30 s; seed 1 stays unsolved
+in 30 s with loop weights 0, with the level-set transitions at weight 0, with the lift complements added,
+with the benchmark's arm bounds, with a 3 cm contact square. With this placement: seeds 2 and 3 in 15 and
+10 s, seed 1 not in 30 s. The placement is the top's plane, not its polygon: extra_check verifies that every
+ball at rest along the path lies over the polygon (leafwise's constraint), so a ball set down past the
+table's edge cannot pass. The preplacement is 2.5 cm above the rest (leafwise's: the handle's clearance;
+the factory's default is 5 cm, with which seed 1 is solved in 16 s).
+
+Differences from HPP's benchmark script (hpp-python tests/benchmarks/ur3-spheres.py), to make the two
+planners' problems the same:
+- the ball's handle keeps the benchmark's mask (rotation about the approach axis free), read from the SRDF;
+- the UR3's joint bounds are the URDF's (+-pi on every joint; the benchmark narrows shoulder_pan to
+  [-pi, 4], shoulder_lift to [-pi, 0], elbow to [-2.6, 2.6]): a leafwise task cannot set joint bounds;
+- ManipulationPlanner (the benchmark's loop uses DiffusingPlanner), as the other bench/hpp/ scripts.
+
+Differences from the leafwise run that a reader of the numbers must keep in mind:
+- the goal is one configuration (HPP's ManipulationPlanner takes goal configurations): the balls swapped,
+  the arm back at its start posture. leafwise's task says `ur3 free`; `--write-leafwise-task PATH` writes
+  the task with the arm's goal fixed to that posture too, for a like-for-like leafwise run.
+- HPP's pregrasp keeps the handle's mask (the wrist may turn about the approach axis at the pregrasp);
+  leafwise's pregrasp holds all six rows (bench/problems/ur3_spheres.task says what that does to it).
+- the factory's graph for two objects has level-set transitions (`..._ls`, weight 10, HPP's way across
+  crossed foliations: a grasp may take its leaf from nodes already in the roadmap); kept as generated.
+  The loops get weight 1 (the factory gives them 0, see LOOPS).
+- HPP's graph edges validate paths with their own discretised check (step 0.05, not settable from these
+  bindings); the script therefore re-checks the returned path itself (common.check_path).
+- no path optimisation: planning alone is timed (pyhpp 9.0.2's RandomShortcut is reported to crash on
+  multi-object paths, and leafwise's planning_time_s leaves its shortcutting out too).
+- nodes are HPP's roadmap nodes (start and goal included); leafwise counts the nodes of its trees.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+
+import common
+
+# The task's numbers (bench/problems/ur3_spheres.task), resolved as leafwise resolves them.
+TASK = common.REPO / "bench/problems/ur3_spheres.task"
+UR3_BASE = (0.0, 0.0, 0.75)  # `ur3 at (0, 0, 0.75)`, on the table top
+TABLE_BASE = (0.0, 0.0, 0.0)  # `table at (0, 0, 0)`
+HOME = [math.pi / 6, -math.pi / 2, math.pi / 2, 0.0, 0.0, 0.0]  # HPP's q_init arm; shoulder_pan .. wrist_3
+UR3_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
+              "wrist_3_joint"]
+SPHERES = ["sphere0", "sphere1"]
+# Ball root poses [x y z qx qy qz qw]. The table's surface frame is the top's centre (0, 0, 0.75), axes the
+# world's; a ball's centre is 2 cm above its contact square, whose contact frame, flipped onto the table, is
+# the ball's own frame: `at (x, y)` (yaw 0) is the ball at (x, y, 0.77), unrotated (read from a leafwise
+# plan's first and last configurations). HPP's rest is 0.1 mm higher (REST_Z).
+SPOT_A = [0.2, 0.0, 0.77, 0.0, 0.0, 0.0, 1.0]
+SPOT_B = [0.3, 0.0, 0.77, 0.0, 0.0, 0.0, 1.0]
+START = {"sphere0": SPOT_A, "sphere1": SPOT_B}
+GOAL = {"sphere0": SPOT_B, "sphere1": SPOT_A}
+TABLE_TOP = 0.75
+BALL_RADIUS = 0.02
+GAP = 1e-4  # [m] between a resting ball and the top (HPP's contact placement keeps the same)
+REST_Z = TABLE_TOP + BALL_RADIUS + GAP
+PREPLACE = 0.025  # [m] above the rest: leafwise's preplacement height, the handle's clearance
+# The table top's contact polygon (bench/problems/affordances/table.yaml), in the world: a ball at rest must
+# be over it (leafwise's placement is on the polygon; this script's is on its plane, see extra_check).
+TOP_HALF_X, TOP_HALF_Y = 0.38, 0.58
+# Free-flyer bounds as leafwise computes them (the surface frames and robot bases, +- 1 m), read off its model.
+BALL_BOUNDS = [-1.38, 1.38, -1.58, 1.58, -1.02, 1.75] + [-1.0001, 1.0001] * 4
+# The factory creates the loops with weight 0: the planner would then never move the arm alone nor carry a
+# ball inside a leaf, only along grasp and release transitions. leafwise draws its loops like any other
+# transition; here they get weight 1, as in bench/hpp/door.py.
+LOOPS = ("Loop | f", "Loop | 0-0", "Loop | 0-1")
+HANDLE_MASK = [True, True, True, False, True, True]
+
+
+def _placements(robot, graph) -> dict:
+    """Per ball: `place_<ball>` (z, roll, pitch of its root in the world at the rest, EqualToZero),
+    `place_<ball>/complement` (x, y, yaw: the leaf, Equality), their combination `place_<ball>/hold` (a
+    LockedJoint, explicit) registered with the graph, and `preplace_<ball>` (the rest raised by PREPLACE)."""
+    import numpy as np
+    from pinocchio import SE3
+    from pyhpp.constraints import ComparisonType, ComparisonTypes, Implicit, LockedJoint, Transformation
+
+    eq0, eq = ComparisonType.EqualToZero, ComparisonType.Equality
+    out = {}
+
+    def types(*t):
+        c = ComparisonTypes()
+        c[:] = t
+        return c
+
+    for s in SPHERES:
+        joint = robot.model().getJointId(f"{s}/root_joint")
+        rest = SE3(np.identity(3), np.array([0.0, 0.0, REST_Z]))
+        above = SE3(np.identity(3), np.array([0.0, 0.0, REST_Z + PREPLACE]))
+        n = f"place_{s}"
+        out[n] = Implicit(Transformation(n, robot, joint, SE3.Identity(), rest,
+                                         [False, False, True, True, True, False]), types(eq0, eq0, eq0), [True] * 3)
+        out[n + "/complement"] = Implicit(
+            Transformation(n + "/complement", robot, joint, SE3.Identity(), rest,
+                           [True, True, False, False, False, True]), types(eq, eq, eq), [True] * 3)
+        out[n + "/hold"] = LockedJoint(robot, f"{s}/root_joint", np.array([0, 0, REST_Z, 0, 0, 0, 1.0]),
+                                       types(eq, eq, eq0, eq0, eq0, eq))
+        graph.registerConstraints(out[n], out[n + "/complement"], out[n + "/hold"])
+        pn = f"preplace_{s}"
+        out[pn] = Implicit(Transformation(pn, robot, joint, SE3.Identity(), above,
+                                          [False, False, True, True, True, False]), types(eq0, eq0, eq0), [True] * 3)
+    return out
+
+
+def build():
+    """The device, problem and constraint graph; the times of the model loading and of the graph."""
+    import numpy as np
+    from pinocchio import SE3
+    from pyhpp.manipulation import Device, Graph, Problem
+    from pyhpp.manipulation.constraint_graph_factory import ConstraintGraphFactory
+    from pyhpp.manipulation.urdf import loadModel
+
+    t0 = time.perf_counter()
+    robot = Device("ur3-spheres")
+    erd = f"{common.ERD}/ur_description"
+    loadModel(robot, 0, "ur3", "anchor", f"{erd}/urdf/ur3_gripper.urdf", f"{erd}/srdf/ur3_gripper.srdf",
+              SE3(np.identity(3), np.array(UR3_BASE)))
+    for s in SPHERES:
+        loadModel(robot, 0, s, "freeflyer", str(common.REPO / "specs/models/sphere.urdf"),
+                  str(common.MODELS / "sphere.srdf"), SE3.Identity())
+        robot.setJointBounds(f"{s}/root_joint", BALL_BOUNDS)
+    loadModel(robot, 0, "table", "anchor", str(common.REPO / "specs/models/table.urdf"),
+              str(common.MODELS / "table.srdf"), SE3(np.identity(3), np.array(TABLE_BASE)))
+    for s in SPHERES:
+        mask = list(robot.handles()[f"{s}/handle"].mask)
+        if mask != HANDLE_MASK:
+            raise RuntimeError(f"{s}/handle: mask {mask} read from the SRDF, expected {HANDLE_MASK}")
+    load_time = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    problem = Problem(robot)
+    graph = Graph("graph", robot, problem)
+    graph.errorThreshold(1e-4)
+    graph.maxIterations(40)
+    constraints = _placements(robot, graph)
+    factory = ConstraintGraphFactory(graph, constraints)  # it takes place_<ball>, preplace_<ball> from these
+    factory.setGrippers(["ur3/gripper"])
+    factory.setObjects(SPHERES, [[f"{s}/handle"] for s in SPHERES], [[] for _ in SPHERES])
+    factory.generate()
+    for i, s in enumerate(SPHERES):  # lift (grasp at rest -> preplacement) and set down vertically
+        complement = [constraints[f"place_{s}/complement"]]
+        graph.addNumericalConstraintsToTransition(graph.getTransition(f"ur3/gripper > {s}/handle | f_23"),
+                                                  complement)
+        graph.addNumericalConstraintsToTransition(graph.getTransition(f"ur3/gripper < {s}/handle | 0-{i}_32"),
+                                                  complement)
+    for name in LOOPS:
+        graph.setWeight(graph.getTransition(name), 1)
+    common.configure(robot, problem, graph)
+    graph_time = time.perf_counter() - t0
+    return robot, problem, graph, {"load_time_s": load_time, "graph_time_s": graph_time}
+
+
+def _q(robot, balls: dict):
+    names = [n for n in robot.getJointNames() if n != "universe"]
+    expected = [f"ur3/{n}" for n in UR3_JOINTS] + [f"{s}/root_joint" for s in SPHERES]
+    if names != expected:
+        raise RuntimeError(f"unexpected joints {names}")
+    return HOME + [v for s in SPHERES for v in balls[s][:2] + [REST_Z] + balls[s][3:]]
+
+
+def configurations(robot, graph):
+    """Start and goal (the balls 0.1 mm above leafwise's rest), checked to be in the `free` state."""
+    return [common.in_state(graph, "free", _q(robot, balls)) for balls in (START, GOAL)]
+
+
+def extra_check(robot, graph, path, q_init, q_goal) -> dict:
+    """A ball standing still at rest height along an elementary path rests on the table: it must lie over
+    the table top's polygon (`rest_off_table`: elementary paths where one does not; makes the run
+    invalid), since this script's placement is the top's plane. And, for the record, how many times each
+    ball is grasped (the swap with one gripper needs three grasps at least, one ball twice)."""
+    import numpy as np
+
+    iq = {s: 6 + 7 * k for k, s in enumerate(SPHERES)}
+    off, grasps = 0, {s: 0 for s in SPHERES}
+    state = graph.getStateFromConfiguration(q_init)
+    for sub in common.leaves(path):
+        r = sub.paramRange()
+        qs = np.array([sub.eval(t)[0] for t in np.linspace(r.first, r.second, 11)])
+        for s in SPHERES:
+            pose = qs[:, iq[s]: iq[s] + 7]
+            still = np.ptp(pose, axis=0).max() < 1e-6
+            x, y, z = pose[0, :3]
+            if still and abs(z - REST_Z) < 1e-3 and (abs(x) > TOP_HALF_X or abs(y) > TOP_HALF_Y):
+                off += 1
+        end = graph.getStateFromConfiguration(sub.end())
+        if end != state:
+            state = end
+            for s in SPHERES:
+                if state == f"ur3/gripper grasps {s}/handle":
+                    grasps[s] += 1
+    return {"valid": off == 0, "rest_off_table": off, "grasps": grasps}
+
+
+def write_leafwise_task(out):
+    """The leafwise task with `ur3 free` replaced by the arm's start posture, imports made absolute."""
+    common.leafwise_task_with_fixed_robot(
+        TASK, out, "ur3", dict(zip(UR3_JOINTS, HOME, strict=True)), "bench/hpp/ur3_spheres.py",
+        "HPP's goal, the arm back at its start.")
+
+
+PROBLEM = common.Problem("ur3_spheres", __doc__.splitlines()[0], build, configurations, write_leafwise_task,
+                         extra_check)
+
+if __name__ == "__main__":
+    sys.exit(common.run(PROBLEM))

@@ -46,9 +46,12 @@ HPP_PACKAGES = (
     "numpy",
 )
 # leafwise specs of the problems bench/hpp/ covers (for the record; the task run is the one the script writes)
-SPECS = {"ur5_box": "specs/ur5_pick_place.task", "door": "specs/door.task"} | {
-    f"baxter_{k}_boxes": f"bench/problems/baxter_{k}_boxes.task" for k in (1, 2, 3)
-}
+SPECS = (
+    {"ur5_box": "specs/ur5_pick_place.task", "door": "specs/door.task"}
+    | {f"baxter_{k}_boxes": f"bench/problems/baxter_{k}_boxes.task" for k in (1, 2, 3)}
+    | {"ur3_spheres": "bench/problems/ur3_spheres.task", "pr2_kitchen": "bench/problems/pr2_kitchen.task"}
+)
+ALL_PROBLEMS = ",".join(SPECS)  # the default of --problems
 # the HPP side of a problem: bench/hpp/<problem>.py, unless named here (script, arguments)
 HPP_SCRIPTS = {f"baxter_{k}_boxes": ("baxter_boxes.py", "--boxes", str(k)) for k in (1, 2, 3)}
 
@@ -207,7 +210,11 @@ def wait_for_quiet(max_load: float, poll_s: float, max_wait_s: float) -> list[fl
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python bench/compare.py", description=__doc__.splitlines()[0])
-    p.add_argument("--problems", default="ur5_box,door", help="comma-separated (default ur5_box,door)")
+    p.add_argument(
+        "--problems",
+        default=ALL_PROBLEMS,
+        help=f"comma-separated, among {ALL_PROBLEMS} (default: all of them)",
+    )
     p.add_argument("--seeds", type=int, default=20, metavar="N")
     p.add_argument("--first-seed", type=int, default=1, metavar="S")
     p.add_argument("--time-limit", type=float, default=60.0, metavar="SECONDS")

@@ -1,5 +1,6 @@
 """leafwise's set-up times, which its plan file does not hold: one process that imports what `plan run`
-imports and compiles a task, as `plan run` does, and prints {import_time_s, compile_time_s} as JSON.
+imports and compiles a task as `plan run --no-rrd` does (without visual meshes: bench/runs.py's runs record
+nothing), and prints {import_time_s, compile_time_s} as JSON.
 
     python bench/compare_setup.py TASK
 
@@ -23,7 +24,7 @@ def main(argv=None) -> int:
     from leafwise.runtime.planner import Planner  # noqa: F401  (imported by `plan run` too)
 
     t1 = time.perf_counter()
-    compile_task(task)
+    compile_task(task, visuals=False)  # as `plan run --no-rrd` (bench/runs.py's run) compiles it
     t2 = time.perf_counter()
     print(json.dumps({"import_time_s": t1 - t0, "compile_time_s": t2 - t1}), flush=True)
     return 0

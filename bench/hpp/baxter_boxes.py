@@ -17,7 +17,6 @@ Differences from the leafwise run that a reader of the numbers must keep in mind
   placements and Baxter back at its start (arms at 0, fingers open). The task says `baxter free`;
   `--write-leafwise-task PATH` writes it with all 19 joints fixed to that posture, like for like.
 - HPP's placement keeps a 0.1 mm gap under each box; HPP projects to 1e-4, leafwise to 1e-5.
-- HPP's run of a seed depends on Python's string hash seed (the factory's sets): it is set to the seed.
 - as for ur5_box: HPP's edges validate with a 0.05 discretised check, so common.check_path re-checks the
   path; planning alone is timed (no RandomShortcut); nodes are HPP's roadmap nodes.
 """
@@ -26,7 +25,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import sys
 import time
 
@@ -127,20 +125,5 @@ PROBLEM = common.Problem(f"baxter_{K}_boxes", __doc__.splitlines()[0], build, co
                          write_leafwise_task)
 
 
-def fix_hash_seed() -> None:
-    """The factory keeps a state's and an edge's constraints in Python sets, so their order (hence HPP's
-    projections, and the run) follows the string hash seed: without this, a seed does not reproduce its run
-    (K = 2, seed 1: 0.7 s or 8 s by PYTHONHASHSEED). Set it to --seed, re-executing (once, with
-    common.ensure_environment's re-execution when that one is due)."""
-    seed = argparse.ArgumentParser(add_help=False)
-    seed.add_argument("--seed", type=int, default=1)
-    want = str(seed.parse_known_args(_rest)[0].seed)
-    if os.environ.get("PYTHONHASHSEED") != want:
-        os.environ["PYTHONHASHSEED"] = want
-        common.ensure_environment()
-        os.execv(sys.executable, [sys.executable, *sys.argv])
-
-
 if __name__ == "__main__":
-    fix_hash_seed()
     sys.exit(common.run(PROBLEM, _rest))

@@ -9,9 +9,10 @@ A problem script defines its scene and calls `run(Problem(...))`:
 It does not import leafwise, and leafwise does not import it: bench/compare.py runs both as processes.
 The JSON line holds: solved, planning_time_s (ManipulationPlanner.solve alone), nodes (HPP's roadmap
 nodes, start and goal included), import_time_s, load_time_s (the models), graph_time_s (the constraint
-graph and the problem's settings), seed, error (when unsolved), and for a solved run the check below:
-valid, paths, samples, colliding_paths, constraint_violations, invalid_configs, end_error, path_length,
-states, check_time_s (the check's own time, not planning), plus the problem's own checks (`extra_check`).
+graph and the problem's settings), seed, python_hash_seed (the seed too, see ensure_environment), error
+(when unsolved), and for a solved run the check below: valid, paths, samples, colliding_paths,
+constraint_violations, invalid_configs, end_error, path_length, states, check_time_s (the check's own
+time, not planning), plus the problem's own checks (`extra_check`).
 """
 
 from __future__ import annotations
@@ -33,14 +34,20 @@ MODELS = HERE / "models"
 ERD = "package://example-robot-data/robots"
 
 
-def ensure_environment() -> None:
-    """Re-execute this script, once, with what pyhpp 9.0.2's wheels need from the environment:
+def ensure_environment(seed_value: int) -> None:
+    """Re-execute this script, once, with what pyhpp 9.0.2's wheels and a reproducible run need from the
+    environment:
     - cmeel's lib/ on LD_LIBRARY_PATH: the pyhpp extension modules and libhpp-*.so carry no RUNPATH, so
       `import pyhpp.core` fails with "libhpp-core.so: cannot open shared object file" otherwise (the loader
       reads the variable at process start only, hence the re-exec);
-    - cmeel's share/ on ROS_PACKAGE_PATH: hpp's URDF loader resolves `package://` URIs only through it."""
+    - cmeel's share/ on ROS_PACKAGE_PATH: hpp's URDF loader resolves `package://` URIs only through it;
+    - PYTHONHASHSEED = the run's seed: the graph factory keeps a state's and an edge's constraints in Python
+      sets, so their order (hence HPP's projections, and the run) follows the string hash seed, which
+      Python draws at random otherwise: a seed would not reproduce its run (baxter_2_boxes, seed 1: 0.7 s
+      or 8 s by PYTHONHASHSEED)."""
     prefix = os.path.join(sysconfig.get_paths()["purelib"], "cmeel.prefix")
     env = dict(os.environ)
+    env["PYTHONHASHSEED"] = str(seed_value % 2**32)  # its range: 0 .. 4294967295
     for var, path in (("LD_LIBRARY_PATH", os.path.join(prefix, "lib")),
                       ("ROS_PACKAGE_PATH", os.path.join(prefix, "share"))):
         parts = [p for p in env.get(var, "").split(os.pathsep) if p]
@@ -193,7 +200,7 @@ def run(p: Problem, argv=None) -> int:
     if args.write_leafwise_task:
         p.write_leafwise_task(args.write_leafwise_task)
         return 0
-    ensure_environment()
+    ensure_environment(args.seed)
 
     import_time = timed_imports()
     robot, problem, graph, times = p.build()
@@ -205,7 +212,8 @@ def run(p: Problem, argv=None) -> int:
     out = solve(problem, q_init, q_goal, args.time_limit, args.seed)
     path = out.pop("path")
     result = {"problem": p.name, "solved": path is not None, "planning_time_s": out["planning_time_s"],
-              "nodes": out["nodes"], "import_time_s": import_time, **times, "seed": args.seed}
+              "nodes": out["nodes"], "import_time_s": import_time, **times, "seed": args.seed,
+              "python_hash_seed": os.environ.get("PYTHONHASHSEED")}
     if path is None:
         result["error"] = out["error"]
     else:

@@ -111,14 +111,10 @@ def configurations(robot, graph):
 
 
 def write_leafwise_task(out):
-    """The task with `baxter free` replaced by Baxter's start posture (all 19 joints), imports absolute."""
-    common.leafwise_task_with_fixed_robot(
-        TASK, out, "baxter", dict.fromkeys(REVOLUTE, 0.0), "bench/hpp/baxter_boxes.py",
-        "HPP's goal, Baxter back at its start.")
-    last = f"    baxter.{REVOLUTE[-1]} = 0 deg\n"
-    text = out.read_text()
-    fingers = "".join(f"    baxter.{n} = {v:g}\n" for n, v in FINGERS.items())
-    out.write_text(text.replace(last, last + fingers, 1))
+    """The task with `baxter free` replaced by Baxter's start posture (all 19 joints; the task locks the
+    head and the fingers at these values), imports absolute."""
+    common.leafwise_task(TASK, out, "baxter", "bench/hpp/baxter_boxes.py", "HPP's goal, Baxter back at its start.",
+                         angles=dict.fromkeys(REVOLUTE, 0.0), lengths=FINGERS)
 
 
 PROBLEM = common.Problem(f"baxter_{K}_boxes", __doc__.splitlines()[0], build, configurations,

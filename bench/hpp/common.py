@@ -228,20 +228,34 @@ def run(p: Problem, argv=None) -> int:
     return 0
 
 
-def leafwise_task_with_fixed_robot(src: Path, out: Path, robot: str, joints: dict[str, float],
-                                   written_by: str, why: str) -> None:
-    """`src` with `<robot> free` in its goal replaced by `<robot>.<joint> = <deg> deg` lines, its imports
-    made absolute (so `out` can live anywhere)."""
+def leafwise_task(src: Path, out: Path, robot: str, written_by: str, why: str, *,
+                  angles: dict[str, float], lengths: dict[str, float] | None = None,
+                  base: tuple[float, float, float] | None = None) -> None:
+    """Write `src` with `<robot> free` in its goal replaced by HPP's goal configuration of the robot, its
+    imports made absolute (so `out` can live anywhere):
+    - `angles`: revolute (and continuous) joints [rad], written `<robot>.<joint> = <v> deg`;
+    - `lengths`: prismatic joints [m], written `<robot>.<joint> = <v>` (the task language's metres);
+    - `base`: a mobile base's (x, y, yaw) [m, m, rad], written `<robot> at (x, y, 0) rpy (0, 0, <yaw> deg)`.
+    A joint the task locks may be given its start value (leafwise accepts it; another value is an error)."""
     import math
+    import re
 
     text = src.read_text()
     line = f"    {robot} free\n"
     if line not in text:
         raise SystemExit(f"{src}: no `{robot} free` line to replace")
-    fixed = "\n".join(f"    {robot}.{n} = {math.degrees(v):.12g} deg" for n, v in joints.items())
-    text = text.replace(line, fixed + "\n")
-    text = text.replace('import "affordances/', f'import "{src.parent}/affordances/')
-    text = text.replace(', "affordances/', f', "{src.parent}/affordances/')
+    goal = [f"    {robot}.{n} = {math.degrees(v):.12g} deg" for n, v in angles.items()]
+    goal += [f"    {robot}.{n} = {v:.12g}" for n, v in (lengths or {}).items()]
+    if base is not None:
+        x, y, yaw = base
+        goal.insert(0, f"    {robot} at ({x:.12g}, {y:.12g}, 0) rpy (0, 0, {math.degrees(yaw):.12g} deg)")
+    text = text.replace(line, "\n".join(goal) + "\n")
+
+    def absolute(m: re.Match) -> str:
+        return f'"{(src.parent / m.group(1)).resolve()}"'
+
+    text = "".join(re.sub(r'"([^"]*)"', absolute, t) if t.lstrip().startswith("import ") else t
+                   for t in text.splitlines(keepends=True))
     header = f"# Written by {written_by} from {src.name}: {why}\n"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(header + text)

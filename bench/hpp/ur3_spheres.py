@@ -215,9 +215,8 @@ def extra_check(robot, graph, path, q_init, q_goal) -> dict:
 
 def write_leafwise_task(out):
     """The leafwise task with `ur3 free` replaced by the arm's start posture, imports made absolute."""
-    common.leafwise_task_with_fixed_robot(
-        TASK, out, "ur3", dict(zip(UR3_JOINTS, HOME, strict=True)), "bench/hpp/ur3_spheres.py",
-        "HPP's goal, the arm back at its start.")
+    common.leafwise_task(TASK, out, "ur3", "bench/hpp/ur3_spheres.py", "HPP's goal, the arm back at its start.",
+                         angles=dict(zip(UR3_JOINTS, HOME, strict=True)))
 
 
 PROBLEM = common.Problem("ur3_spheres", __doc__.splitlines()[0], build, configurations, write_leafwise_task,

@@ -89,9 +89,8 @@ def configurations(robot, graph):
 
 def write_leafwise_task(out):
     """The leafwise task with `ur5 free` replaced by the arm's start posture, imports made absolute."""
-    common.leafwise_task_with_fixed_robot(
-        TASK, out, "ur5", dict(zip(UR5_JOINTS, HOME, strict=True)), "bench/hpp/ur5_box.py",
-        "HPP's goal, the arm back at its start.")
+    common.leafwise_task(TASK, out, "ur5", "bench/hpp/ur5_box.py", "HPP's goal, the arm back at its start.",
+                         angles=dict(zip(UR5_JOINTS, HOME, strict=True)))
 
 
 PROBLEM = common.Problem("ur5_box", __doc__.splitlines()[0], build, configurations, write_leafwise_task)

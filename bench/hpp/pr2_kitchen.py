@@ -7,23 +7,23 @@ import leafwise. The problem is HPP's pr2-manipulation-kitchen (hpp-python tests
 hpp_tutorial's PR2 manipulation tutorial) on leafwise's own scene: the kitchen of primitive shapes
 specs/models/kitchen.urdf (laid out like hpp_tutorial's kitchen_area, in its frame; its two contact
 surfaces transcribed from bench/problems/affordances/kitchen.yaml into bench/hpp/models/kitchen.srdf), the
-4 cm box of specs/models/box.urdf (bench/hpp/models/box.srdf) and the PR2 of example-robot-data on a planar
-root joint with the grippers of pr2_manipulation.srdf. As in HPP's problem: the left gripper alone grasps,
+4 cm box of specs/models/box.urdf (bench/hpp/models/box.srdf, from specs/affordances/box.yaml) and the PR2
+of example-robot-data on a planar root joint with the grippers of pr2_manipulation.srdf (leafwise:
+specs/affordances/pr2.yaml). As in HPP's problem: the left gripper alone grasps,
 its two finger joints are locked at 0.5 on the whole graph, the robot's goal is back at its start with the
 torso down and both arms lowered (shoulder lift 0.5, elbow -0.5).
 
 Differences from the leafwise run that a reader of the numbers must keep in mind:
-- the goal is one configuration. leafwise's task says `pr2 free`; `--write-leafwise-task PATH` writes it with
-  every PR2 joint fixed to HPP's goal, but the planar base stays free there: a leafwise goal cannot fix a
-  mobile base (`<robot> at` is a scene statement, a goal's joint values take one-coordinate joints only), so
-  leafwise may end anywhere in the bounds while HPP must drive back to its start.
-- the world's origin is the PR2's start, kitchen_area's (-3.2, -4) (the task's `kitchen at (3.2, 4, 0)`),
-  and the base and box bounds are leafwise's (the surfaces and start positions, 1 m around: kitchen x in
-  [-6.26, -1.13], y in [-6.62, -2.2]), not HPP's [-5, -2] x [-5.2, -2.7].
+- the goal is one configuration: the box on the counter, the PR2 back at its start (base and all). leafwise's
+  task says `pr2 free`; `--write-leafwise-task PATH` writes it with the base at its start (`pr2 at`) and
+  every PR2 joint at HPP's goal, like for like.
+- both sides plan the same 37 coordinates: the base (3), 28 PR2 joints (its 30 but the two locked fingers:
+  LockedJoints here, `lock pr2.<joint>` there) and the box (6).
+- the kitchen and the PR2 stand where hpp_tutorial has them (kitchen_area at the origin, the PR2 at
+  (-3.2, -4)); the base and box bounds are leafwise's (the surfaces' corners and the base's start and goal,
+  1 m around: x in [-6.26, -1.13], y in [-6.62, -2.2]), not HPP's problem's [-5, -2] x [-5.2, -2.7].
 - the graphs differ in shape: HPP's factory puts both surfaces in one placement constraint (one `free` state:
   the box on either surface), leafwise makes one state per surface (box on the table, box on the counter).
-- the finger lock is a LockedJoint here, two robot constraints of affordances/kitchen_pr2.yaml there (each
-  finger's rotation relative to the palm, their value kept from the start: the same 0.5).
 - as for ur5_box: HPP's edges validate with a 0.05 discretised check, so common.check_path re-checks the
   path; no path optimisation; planning alone is timed; nodes are HPP's roadmap nodes.
 """
@@ -36,29 +36,30 @@ import time
 import common
 
 TASK = common.REPO / "bench/problems/pr2_kitchen.task"
-KITCHEN_AT = (3.2, 4.0, 0.0)  # `kitchen at (3.2, 4, 0)`: kitchen_area's (-3.2, -4) is the world's origin
 GRIPPER = "pr2/l_gripper"
 SURFACES = ["kitchen/table_top", "kitchen/sink_counter"]
 # HPP's problem locks the left gripper's two finger joints open, on the whole graph.
 FINGERS = {"l_gripper_l_finger_joint": 0.5, "l_gripper_r_finger_joint": 0.5}
-# The PR2 at the start: base at the origin facing +x (the table), torso up 0.2, every other joint 0 (the
+# The PR2 at the start: base at (-3.2, -4) facing +x (the table), torso up 0.2, every other joint 0 (the
 # arms stretched out forward), the locked fingers; at the goal: the same base, torso down, both arms lowered.
 START = {"torso_lift_joint": 0.2, **FINGERS}
 GOAL = {"l_shoulder_lift_joint": 0.5, "l_elbow_flex_joint": -0.5, "r_shoulder_lift_joint": 0.5,
         "r_elbow_flex_joint": -0.5, **FINGERS}
-BASE = [0.0, 0.0, 1.0, 0.0]  # x, y, cos(yaw), sin(yaw)
+BASE_XY_YAW = (-3.2, -4.0, 0.0)
+BASE = [-3.2, -4.0, 1.0, 0.0]  # x, y, cos(yaw), sin(yaw)
+PRISMATIC = {"torso_lift_joint"}
 # Box root poses [x y z qx qy qz qw], yaw 0 in the kitchen (the task's `yaw 90 deg`: measured in the frame of
-# the box's bottom face, turned -90 deg from the box's own). On the table top (z = 0.73) at kitchen
-# (-2.5, -4) (`at (-0.1, -0.03)` from the top's centre (-2.4, -3.97)); on the sink counter (z = 0.852) at
-# kitchen (-4.8, -4.8) (`at (0.2, -0.18)` from (-5.0, -4.62)); the box's centre is 2 cm above its bottom.
-# (Read off a leafwise plan's first and last configurations.)
-BOX_START = [0.7, 0.0, 0.75, 0.0, 0.0, 0.0, 1.0]
-BOX_GOAL = [-1.6, -0.8, 0.872, 0.0, 0.0, 0.0, 1.0]
-# The bounds leafwise computes (the surfaces' corners, the robots' placements and the start positions of the
-# base and the box, 1 m around; read off the compiled task): the base's x, y and the box's x, y, z.
-XY_BOUNDS = [-3.06, 2.07, -2.62, 1.8]
+# the box's bottom face, turned -90 deg from the box's own). On the table top (z = 0.73) at (-2.5, -4)
+# (`at (-0.1, -0.03)` from the top's centre (-2.4, -3.97)); on the sink counter (z = 0.852) at (-4.8, -4.8)
+# (`at (0.2, -0.18)` from (-5.0, -4.62)); the box's centre is 2 cm above its bottom. (Read off leafwise's
+# compiled start and goal.)
+BOX_START = [-2.5, -4.0, 0.75, 0.0, 0.0, 0.0, 1.0]
+BOX_GOAL = [-4.8, -4.8, 0.872, 0.0, 0.0, 0.0, 1.0]
+# The bounds leafwise computes (the surfaces' corners and the base's start and goal, 1 m around; read off
+# the compiled task): the base's x, y and the box's x, y, z.
+XY_BOUNDS = [-6.26, -1.13, -6.62, -2.2]
 PR2_BOUNDS = XY_BOUNDS + [-1.0001, 1.0001] * 2
-BOX_BOUNDS = XY_BOUNDS + [-1.02, 1.852] + [-1.0001, 1.0001] * 4
+BOX_BOUNDS = XY_BOUNDS + [-1.0, 1.852] + [-1.0001, 1.0001] * 4
 GRASP_STATE = f"{GRIPPER} grasps box/top"
 BOX_STILL = 1e-4  # [m, quaternion units] a change of the box's pose smaller than this is no move
 # The factory creates the loop (transit) transitions with weight 0; HPP's problem gives both weight 1.
@@ -82,7 +83,7 @@ def build():
     loadModel(robot, 0, "box", "freeflyer", str(common.REPO / "specs/models/box.urdf"),
               str(common.MODELS / "box.srdf"), SE3.Identity())
     loadModel(robot, 0, "kitchen", "anchor", str(common.REPO / "specs/models/kitchen.urdf"),
-              str(common.MODELS / "kitchen.srdf"), SE3(np.identity(3), np.array(KITCHEN_AT)))
+              str(common.MODELS / "kitchen.srdf"), SE3.Identity())
     robot.setJointBounds("pr2/root_joint", PR2_BOUNDS)
     robot.setJointBounds("box/root_joint", BOX_BOUNDS)
     load_time = time.perf_counter() - t0
@@ -155,11 +156,12 @@ def extra_check(robot, graph, path, q_init, q_goal) -> dict:
 
 
 def write_leafwise_task(out):
-    """The leafwise task with `pr2 free` replaced by HPP's goal for every PR2 joint (all but the base, which
-    a leafwise goal cannot fix), imports made absolute."""
-    common.leafwise_task_with_fixed_robot(
-        TASK, out, "pr2", _goal_joints(), "bench/hpp/pr2_kitchen.py",
-        "HPP's goal, the PR2's joints fixed (its planar base stays free: a goal cannot fix it).")
+    """The leafwise task with `pr2 free` replaced by HPP's goal: the base at its start, every PR2 joint at
+    its goal value (the locked fingers at theirs), imports made absolute."""
+    joints = _goal_joints()
+    common.leafwise_task(TASK, out, "pr2", "bench/hpp/pr2_kitchen.py", "HPP's goal, the PR2 back at its start.",
+                         angles={n: v for n, v in joints.items() if n not in PRISMATIC},
+                         lengths={n: v for n, v in joints.items() if n in PRISMATIC}, base=BASE_XY_YAW)
 
 
 def _goal_joints() -> dict[str, float]:

@@ -1,6 +1,6 @@
 # The kitchen of specs/models/kitchen.urdf: counters, cupboards, an island and a table of primitive shapes,
 # laid out like hpp_tutorial's kitchen_area (HPP's pr2-manipulation-kitchen problem), in its frame
-# (bench/problems/pr2_kitchen.task puts that frame's (-3.2, -4) at the world's origin). x towards the
+# (bench/problems/pr2_kitchen.task puts it at the world's origin, as HPP's problem does). x towards the
 # island, y along the counters, z up; the robot's aisle is x in [-4.7, -2.8]. Its two surfaces are
 # kitchen_area's two contacts in that problem (pancake_table_table_top and white_counter_top_sink), 3 cm
 # inside their edges (kitchen_area's span the whole faces); bench/hpp/models/kitchen.srdf gives HPP the

@@ -11,11 +11,13 @@ K boxes, every grasp allowed (Rule .* .*), the fingers locked open at +/-0.02 m 
 graph-wide LockedJoint constraints, the factory's graph as generated (loop transitions at weight 0).
 
 Differences from the leafwise run that a reader of the numbers must keep in mind:
-- HPP plans 14 robot joints (the arms); leafwise plans 19: the task language cannot lock joints, so its
-  head and four finger joints are free (the scene's values are their start only).
+- both sides plan Baxter's 14 arm joints (and the boxes): HPP locks the head and the four finger joints with
+  LockedJoints, the task with `lock baxter.*_finger_joint` and `lock baxter.head_pan` (at the scene's
+  values, HPP's: head 0, fingers +/-0.02 m).
 - the goal is one configuration (ManipulationPlanner takes goal configurations): the boxes at their goal
   placements and Baxter back at its start (arms at 0, fingers open). The task says `baxter free`;
-  `--write-leafwise-task PATH` writes it with all 19 joints fixed to that posture, like for like.
+  `--write-leafwise-task PATH` writes it with all 19 joints at that posture, like for like (the five locked
+  ones at their locked values, which leafwise accepts: a goal may not move a locked joint).
 - HPP's placement keeps a 0.1 mm gap under each box; HPP projects to 1e-4, leafwise to 1e-5.
 - as for ur5_box: HPP's edges validate with a 0.05 discretised check, so common.check_path re-checks the
   path; planning alone is timed (no RandomShortcut); nodes are HPP's roadmap nodes.
@@ -45,9 +47,9 @@ SPOTS = [(0.7, 0.0), (0.8, 0.0), (0.7, 0.1)]
 GOAL_SPOT = {1: [1], 2: [1, 0], 3: [1, 2, 0]}[K]  # box i goes to SPOTS[GOAL_SPOT[i]]
 BOXES = [f"box{i + 1}" for i in range(K)]
 S2 = math.sqrt(0.5)
-# Free-flyer bounds as leafwise computes them: every surface corner, robot base and object root (at the
-# origin before placing) +- 1 m.
-BOX_BOUNDS = [-1.02, 2.28, -1.58, 1.58, -1.02, 1.95] + [-1.0001, 1.0001] * 4
+# Free-flyer bounds as leafwise computes them (the table top's corners and Baxter's base, 1 m around; read off
+# the compiled task).
+BOX_BOUNDS = [-1.0, 2.28, -1.58, 1.58, -0.25, 1.95] + [-1.0001, 1.0001] * 4
 
 
 def build():

@@ -36,8 +36,12 @@ Differences from the leafwise run that a reader of the numbers must keep in mind
 - the goal is one configuration (HPP's ManipulationPlanner takes goal configurations): the balls swapped,
   the arm back at its start posture. leafwise's task says `ur3 free`; `--write-leafwise-task PATH` writes
   the task with the arm's goal fixed to that posture too, for a like-for-like leafwise run.
-- HPP's pregrasp keeps the handle's mask (the wrist may turn about the approach axis at the pregrasp);
-  leafwise's pregrasp holds all six rows (bench/problems/ur3_spheres.task says what that does to it).
+- both hold the ball with the handle's mask (the rotation about the approach axis free: a leaf parameter
+  of the holding states). The pregrasps differ: HPP's keeps the mask (the wrist may come down at any turn
+  about the approach axis, which the approach then keeps), leafwise's holds all six rows and its approach
+  keeps the grasp's free rotation where the pregrasp leaves it (bench/problems/ur3_spheres.task's header):
+  leafwise grasps a ball at rest at one turn of the wrist relative to it, HPP at any. With that, leafwise
+  solves the swap (it did not while the approach let that rotation drift).
 - the factory's graph for two objects has level-set transitions (`..._ls`, weight 10, HPP's way across
   crossed foliations: a grasp may take its leaf from nodes already in the roadmap); kept as generated.
   The loops get weight 1 (the factory gives them 0, see LOOPS).

@@ -306,6 +306,7 @@ def main(argv=None) -> int:
         work=work,
         repo=REPO,
         specs=SPECS,
+        hpp_commands={p: shlex.join(_relative(hpp_script(p))) for p in problems},
     )
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(md)

@@ -16,6 +16,18 @@ EDGE_NOTE = (
     "(constraints, collisions, joint limits) and the steps between them."
 )
 
+_BAXTER = (
+    "leafwise task: `bench/problems/baxter_{k}_boxes.task` with `baxter free` replaced by Baxter's start "
+    "posture (written by `bench/hpp/baxter_boxes.py --boxes {k} --write-leafwise-task`): the boxes at their "
+    "goal spots, Baxter's 19 joints back at the start. HPP: hpp-python's baxter-manipulation-boxes benchmark "
+    "on the task's scene (leafwise's table and box models), the factory over both grippers and {k} box(es), "
+    "every grasp allowed, its graph as generated (loop transitions at weight 0). Both plan Baxter's 14 arm "
+    "joints: HPP locks the head and the four finger joints with LockedJoints, the task with "
+    "`lock baxter.*_finger_joint` and `lock baxter.head_pan`, at the same values (head 0, fingers "
+    "+/-0.02 m). Still different: HPP's placement keeps a 0.1 mm gap under each box, and HPP projects to "
+    "1e-4, leafwise to 1e-5."
+)
+
 PROBLEM_NOTES = {
     "ur5_box": (
         "leafwise task: `specs/ur5_pick_place.task` with `ur5 free` in the goal replaced by the arm's start "
@@ -34,38 +46,58 @@ PROBLEM_NOTES = {
         "the hinge, so both loops (`Loop | 0-0`, `Loop | f`) get weight 1 (with the grasp loop alone HPP "
         "solved 0/3 seeds in 30 s)."
     ),
+    **{f"baxter_{k}_boxes": _BAXTER.format(k=k) for k in (1, 2, 3)},
+    "ur3_spheres": (
+        "leafwise task: `bench/problems/ur3_spheres.task` with `ur3 free` replaced by the arm's start posture "
+        "(written by `bench/hpp/ur3_spheres.py --write-leafwise-task`): the two balls swapped (one gripper, so "
+        "one ball is put down elsewhere meanwhile), the arm back at its start. HPP: hpp-python's ur3-spheres "
+        "benchmark on the task's scene (the UR3 on a table top, leafwise's ball and table models), with the "
+        "benchmark's placement: each ball's root on the top's plane (z, roll, pitch), its x, y, yaw the leaf, "
+        "lifted and set down vertically as leafwise's lift and place edges do (with the factory's contact "
+        "placement HPP solved 0/3 seeds of the swap in 30 s); since that placement is the plane, not the "
+        "polygon, the script checks that every ball at rest lies over the top's polygon (leafwise's "
+        "constraint). The loops get weight 1 (the factory gives 0), the factory's level-set transitions are "
+        "kept; the UR3's joint bounds are the URDF's (+-pi, as leafwise's), not the benchmark's narrower "
+        "ones; ManipulationPlanner, not the benchmark's DiffusingPlanner. Still different: both hold a ball "
+        "with HPP's mask (the turn about the approach axis free), but HPP's pregrasp is masked too, while "
+        "leafwise's holds all six rows and its approach keeps that turn where the pregrasp leaves it: "
+        "leafwise grasps a ball at rest at one turn of the wrist relative to it, HPP at any."
+    ),
+    "pr2_kitchen": (
+        "leafwise task: `bench/problems/pr2_kitchen.task` with `pr2 free` replaced by HPP's goal (written by "
+        "`bench/hpp/pr2_kitchen.py --write-leafwise-task`): the base back at its start (`pr2 at (-3.2, -4, 0) "
+        "rpy (0, 0, 0 deg)`), torso down, both arms lowered, the box on the sink counter. HPP: hpp-python's "
+        "pr2-manipulation-kitchen problem on leafwise's kitchen of primitive shapes (laid out like "
+        "hpp_tutorial's kitchen_area, at its coordinates), the left gripper alone grasping, the loops at "
+        "weight 1 as in HPP's problem. Both lock the left gripper's two finger joints at 0.5 (LockedJoints, "
+        "`lock pr2.<joint>`) and plan the same 37 coordinates (base 3, 28 PR2 joints, box 6); the base's and "
+        "the box's bounds are leafwise's on both sides (x in [-6.26, -1.13], y in [-6.62, -2.2]), not HPP's "
+        "problem's [-5, -2] x [-5.2, -2.7]. Still different: the graphs' shape, HPP's factory putting both "
+        "surfaces in one placement constraint (one `free` state, the box on either), leafwise making one "
+        "state per surface."
+    ),
 }
 
-OTHER_PROBLEMS = """\
-## Problems not compared yet: what each needs
+COMMON_NOTES = """\
+## What differs between the two sides, for every problem
 
-The issue lists three more problems. Each needs work on both sides; none was started here.
+bench/compare.py compares the seven problems of issue 4 (ur5_box, door, baxter_1/2/3_boxes, ur3_spheres,
+pr2_kitchen; this page holds those its command named); each problem's note above says what is particular
+to it. For all of them:
 
-- **UR3 swapping two spheres** (HPP's `hpp_tutorial`/`hpp-environments` "ur3 spheres" problem: a UR3 with
-  one gripper, two balls on a table, swap their places, which needs an intermediate placement). leafwise:
-  an affordance file for the UR3 with its gripper (example-robot-data has `ur3_gripper.urdf/.srdf`;
-  check the gripper frame and clearance as `ur5.yaml` does), a sphere object (URDF + affordance: a handle
-  with a mask for a ball's rotational symmetry, `mask: [true, true, true, false, false, false]` or the
-  two-DoF one HPP uses, and a contact surface), a table surface, and a spec with two objects and the
-  swapped goal. HPP: `bench/hpp/ur3_spheres.py` with the same models (HPP's own sphere SRDF uses a
-  handle with a reduced mask), the factory with two objects (`setObjects(["sphere0", "sphere1"], ...)`),
-  and the pitfalls seen here: loop weights, no RandomShortcut on multi-object paths. Check that leafwise
-  can express a symmetric handle mask equal to HPP's.
-- **PR2 in a kitchen moving a box** (hpp_tutorial's PR2 manipulation tutorial: `pr2` with a planar base,
-  the `kitchen_area` environment of hpp-environments, a box moved from one counter to another).
-  leafwise: `specs/affordances/pr2.yaml` exists (PR2 door/drawer specs); needed: the kitchen as an
-  environment model with its surfaces as affordances (hpp-environments ships `kitchen_area.urdf`/`.srdf`
-  with contact surfaces: transcribe them), the box on a kitchen surface, a spec with the planar base free.
-  HPP: `bench/hpp/pr2_kitchen.py` loading pr2 (planar root joint), the kitchen as an environment
-  (`loadEnvironmentModel`), the box; lock the joints the tutorial locks on both sides alike (leafwise must
-  lock the same PR2 joints, else the problems differ in dimension). Bounds of the planar base must match.
-- **Baxter with two grippers and 1 / 2 / 3 boxes** (HPP's baxter manipulation benchmark: two arms, boxes
-  on a table, each box to a goal placement). leafwise: a Baxter affordance file with two grippers (the
-  model is in example-robot-data: check it has the grippers' frames, else add them as `ur5.yaml` does for
-  tool0), specs for 1, 2 and 3 boxes (graph size grows as in DESIGN: n = 2 grippers, m = 3 handles gives
-  many states: rules may be needed to keep leafwise's graph comparable with HPP's factory, which builds
-  every state). HPP: `bench/hpp/baxter_boxes.py --boxes K` with the factory over two grippers and K
-  objects; with K > 1 time planning alone (RandomShortcut crashes on multi-object paths in 9.0.2).
+- the goal is one configuration on both sides: HPP's ManipulationPlanner takes goal configurations (pyhpp
+  9.0.2 exposes no task target), so each leafwise task is run as its HPP script writes it
+  (`--write-leafwise-task`), the robot's `free` goal replaced by HPP's goal posture (and a mobile base's
+  goal pose): the leafwise specs themselves leave the robot free at the goal, an easier problem;
+- the models, start, goal, locked joints and free bodies' bounds are the same (the bounds are leafwise's:
+  the fixed surfaces' corners, the fixed robots' bases and the mobile bases' start and goal, 1 m around,
+  given to HPP by each script);
+- HPP's graph edges validate with their own discretised check (see the note above); its paths are re-checked
+  by each script, leafwise's plans by `plan verify`;
+- neither side optimises its path in the timed planning (leafwise shortcuts afterwards, outside
+  planning_time_s); nodes are HPP's roadmap nodes (start and goal included) and leafwise's tree nodes;
+- HPP's runs of a seed depend on Python's string hash seed (its graph factory keeps constraints in sets):
+  each HPP process runs with PYTHONHASHSEED = its seed, so a seed reproduces its run.
 """
 
 
@@ -182,8 +214,22 @@ def _md_table(f) -> list[str]:
 
 
 def markdown(
-    results: dict, machine, hpp: dict, *, python: str, loads, end_load, args, command, work, repo, specs
+    results: dict,
+    machine,
+    hpp: dict,
+    *,
+    python: str,
+    loads,
+    end_load,
+    args,
+    command,
+    work,
+    repo,
+    specs,
+    hpp_commands,
 ) -> str:
+    """The page: `specs` and `hpp_commands` name each problem's leafwise spec and HPP script (with its
+    arguments), by problem."""
     soft = ", ".join(f"{k} {v}" for k, v in machine.versions.items())
     hsoft = ", ".join(f"{k} {v}" for k, v in hpp.items())
     out = [
@@ -222,7 +268,7 @@ def markdown(
         "- **wall − planning**: the process's wall time minus its planning time (leafwise: minus its "
         "shortcutting too; HPP: minus the script's own path check): interpreter start, imports, load, "
         "graph, writing. The HPP script starts the interpreter twice (it re-executes itself with "
-        "LD_LIBRARY_PATH for pyhpp's libraries).",
+        "LD_LIBRARY_PATH for pyhpp's libraries and PYTHONHASHSEED for a reproducible run).",
         "- **nodes**: leafwise's `stats.nodes` (both trees, every state); HPP's roadmap nodes (start and "
         "goal included).",
         "- **ratio of medians** = leafwise's median planning time / HPP's: below 1 leafwise is faster.",
@@ -238,7 +284,7 @@ def markdown(
         out += [
             f"## {problem}",
             "",
-            f"leafwise spec `{specs.get(problem, '?')}`, run as `{task}`; HPP `bench/hpp/{problem}.py`; "
+            f"leafwise spec `{specs.get(problem, '?')}`, run as `{task}`; HPP `{hpp_commands[problem]}`; "
             f"time limit {args.time_limit:g} s, {len(pairs)} seeds.",
             "",
             *_md_table(f),
@@ -254,7 +300,7 @@ def markdown(
         bad = text_table(problem, pairs).splitlines()[len(_rows(f)) + 3 :]
         if bad:
             out += ["Runs to look at:", "", "```", *bad, "```", ""]
-    out += [OTHER_PROBLEMS]
+    out += [COMMON_NOTES]
     return "\n".join(out)
 
 

@@ -84,8 +84,9 @@ PREPLACE = 0.025  # [m] above the rest: leafwise's preplacement height, the hand
 # The table top's contact polygon (bench/problems/affordances/table.yaml), in the world: a ball at rest must
 # be over it (leafwise's placement is on the polygon; this script's is on its plane, see extra_check).
 TOP_HALF_X, TOP_HALF_Y = 0.38, 0.58
-# Free-flyer bounds as leafwise computes them (the surface frames and robot bases, +- 1 m), read off its model.
-BALL_BOUNDS = [-1.38, 1.38, -1.58, 1.58, -1.02, 1.75] + [-1.0001, 1.0001] * 4
+# Free-flyer bounds as leafwise computes them (the table top's corners and the UR3's base, 1 m around; read
+# off the compiled task).
+BALL_BOUNDS = [-1.38, 1.38, -1.58, 1.58, -0.25, 1.75] + [-1.0001, 1.0001] * 4
 # The factory creates the loops with weight 0: the planner would then never move the arm alone nor carry a
 # ball inside a leaf, only along grasp and release transitions. leafwise draws its loops like any other
 # transition; here they get weight 1, as in bench/hpp/door.py.

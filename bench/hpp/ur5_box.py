@@ -42,8 +42,9 @@ UR5_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist
 S2 = math.sqrt(0.5)
 BOX_START = [0.4, -0.25, 0.77, 0.0, 0.0, -S2, S2]
 BOX_GOAL = [0.4, 0.25, 0.77, 0.0, 0.0, 0.0, 1.0]
-# Free-flyer bounds as leafwise computes them: the surface frames and robot bases, +- 1 m.
-BOX_BOUNDS = [-1.0, 1.5, -1.0, 1.0, -0.25, 1.75] + [-1.0001, 1.0001] * 4
+# Free-flyer bounds as leafwise computes them (the table top's corners and the UR5's base, 1 m around; read
+# off the compiled task).
+BOX_BOUNDS = [-1.0, 1.88, -1.58, 1.58, -0.25, 1.75] + [-1.0001, 1.0001] * 4
 
 
 def build():

@@ -46,6 +46,14 @@ class ExplicitForm:
     offset: object = None  # rhs parts → C (pose forms)
     constant: bool = False  # depends on no Newton variable (decided by the set)
     round: int = 0  # forms of round k read outputs of rounds < k (forward kinematics in between)
+    _c_key: bytes | None = None  # C of the last rhs (the same all along a path)
+    _c: object = None
+
+    def c(self, rhs: Sequence[np.ndarray]) -> pin.SE3:
+        key = b"".join(rhs[i].tobytes() for i in self.indices)
+        if key != self._c_key:
+            self._c_key, self._c = key, self.offset([rhs[i] for i in self.indices])
+        return self._c
 
     def apply(self, q: np.ndarray, kin: Kinematics, rhs: Sequence[np.ndarray]) -> None:
         """Write the output coordinates into q; kin holds forward kinematics at q for the parent frame."""
@@ -56,7 +64,7 @@ class ExplicitForm:
             else:
                 q[self.q_slice] = value
             return
-        root = self.parent_pose(kin) * self.offset([rhs[i] for i in self.indices])
+        root = self.parent_pose(kin) * self.c(rhs)
         xyzquat = pin.SE3ToXYZQUAT(root)
         if xyzquat[6] < 0:
             xyzquat[3:] = -xyzquat[3:]
@@ -69,8 +77,7 @@ class ExplicitForm:
         """d(output)/dq (6, nv): the root's body velocity, Ad(C⁻¹) times the parent frame's body velocity."""
         if not self.inputs:
             return np.zeros((6, kin.model.nv))
-        c = self.offset([rhs[i] for i in self.indices])
-        return c.inverse().action @ kin.local_jacobian(self.parent_frame)
+        return self.c(rhs).inverse().action @ kin.local_jacobian(self.parent_frame)
 
 
 def _free_root(model: pin.Model, frame: int) -> int | None:

@@ -15,8 +15,16 @@ START, GOAL = 0, 1
 class TreeJoiner:
     """`connect(tree, new)` → (start node, goal node, segments between them) or None."""
 
-    def __init__(self, graph: ConstraintGraph, steer: Steering, trees: tuple[Tree, Tree], counters: dict):
+    def __init__(
+        self, graph: ConstraintGraph, steer: Steering, trees: tuple[Tree, Tree], counters: dict, grow=None
+    ):
+        """`grow(parent, segment)`, when given, adds what a failed join reached inside the start node's leaf
+        as a node of the start tree (RRT-Connect's partial extension: a door swung part of the way)."""
         self.graph, self.steer, self.trees, self.counters = graph, steer, trees, counters
+        self.grow = grow
+        # (start node, leaf constraints, their wanted values) -> the lead Segment or None: goal nodes of one
+        # leaf share the wanted values to the bit (explicit outputs), and half the leads asked are repeats
+        self._leads: dict[tuple, Segment | None] = {}
 
     def connect(self, tree: Tree, new: int):
         """Try to join node `new` to the other tree: in the same leaf, or through one transition."""
@@ -57,7 +65,7 @@ class TreeJoiner:
         edges = transition.edges
         segments = []
         if len(edges) > 1 or edges[0].source is not edges[0].target:
-            lead = self._into_leaf_of(self.trees[START].nodes[a].state, edges, qa, qb)
+            lead = self._into_leaf_of(a, edges, qa, qb)
             if lead is None:
                 return None
             if lead.configurations.shape[0] > 1:
@@ -73,16 +81,23 @@ class TreeJoiner:
         for k, edge in enumerate(edges):
             configs, complete = self.steer.path(points[k], points[k + 1], edge)
             if not complete:
+                if not segments and edge.source is edge.target:  # a loop inside a's leaf: keep the way made
+                    self._grow(a, Segment(edge, configs))
                 return None
             segments.append(Segment(edge, configs))
         return a, b, segments
 
-    def _into_leaf_of(self, state, edges, qa: np.ndarray, qb: np.ndarray) -> Segment | None:
+    def _grow(self, a: int, segment: Segment) -> None:
+        if self.grow is not None and segment.configurations.shape[0] > 1:
+            self.grow(a, segment)
+
+    def _into_leaf_of(self, a: int, edges, qa: np.ndarray, qb: np.ndarray) -> Segment | None:
         """Before a transition that must end at qb, move qa inside its own leaf to where the leaves the
         transition keeps up to qb take qb's values (a door held open to the goal's angle before letting go,
         a box carried above its goal spot): the foliation connects the trees, not luck. A one-configuration
-        segment when nothing needs to move."""
-        loop = self.graph.loop_edge(state)
+        segment when nothing needs to move; the part of a blocked motion that was made is grown into the
+        start tree."""
+        loop = self.graph.loop_edge(self.trees[START].nodes[a].state)
         last = len(edges) - 1
         holds = [{id(c) for c in e.path_constraints} for e in edges]
         to_end = [
@@ -91,6 +106,13 @@ class TreeJoiner:
         if loop is None or not to_end:
             return Segment(edges[0], qa[None, :])
         want = self.steer.constraint_set(to_end).rhs_from(qb)
+        key = (a, tuple(id(c) for c in to_end), b"".join(w.tobytes() for w in want))
+        if key not in self._leads:
+            self._leads[key] = self._lead(a, loop, edges, to_end, want)
+        return self._leads[key]
+
+    def _lead(self, a: int, loop, edges, to_end, want) -> Segment | None:
+        qa = self.trees[START].nodes[a].q
         have = self.steer.constraint_set(to_end).rhs_from(qa)
         if all(np.allclose(w, h, atol=1e-6) for w, h in zip(want, have, strict=True)):
             return Segment(edges[0], qa[None, :])
@@ -100,7 +122,10 @@ class TreeJoiner:
         if target is None:
             return None
         configs, complete = self.steer.path(qa, target, loop)
-        return Segment(loop, configs) if complete else None
+        if not complete:
+            self._grow(a, Segment(loop, configs))
+            return None
+        return Segment(loop, configs)
 
     def _join_waypoint(self, edges, k: int, points: list, qb: np.ndarray):
         """The waypoint between edges k and k+1. A leaf constraint keeps one value along the consecutive edges

@@ -53,8 +53,14 @@ class Planner:
         ]
         self.adaptive = AdaptiveProbabilities(problem.graph) if settings.adaptive else None
         self.leaf_counts: tuple[dict, dict] = ({}, {})  # per tree: nodes per (state, leaf)
-        self.counters = {"extensions": 0, "extension_failures": 0, "projection_failures": 0, "connections": 0}
-        self.joiner = TreeJoiner(problem.graph, self.steer, self.trees, self.counters)
+        self.counters = {
+            "extensions": 0,
+            "extension_failures": 0,
+            "projection_failures": 0,
+            "connections": 0,
+            "join_progress": 0,
+        }
+        self.joiner = TreeJoiner(problem.graph, self.steer, self.trees, self.counters, self._grow_start)
 
     # -- the loop ----------------------------------------------------------------------------------------
     def solve(self) -> PlanResult:
@@ -235,6 +241,12 @@ class Planner:
         t = self.settings.step / self.steer.max_motion(q0, q1)
         cs = self.steer.constraint_set(edge.path_constraints)
         return cs.project(pin.interpolate(self.model, q0, q1, t), cs.rhs_from(q0))
+
+    def _grow_start(self, parent: int, segment: Segment) -> None:
+        """What a failed join made inside a leaf of the start tree, kept as a node (see TreeJoiner)."""
+        tree = self.trees[START]
+        self.counters["join_progress"] += 1
+        self._add(tree, parent, segment.configurations[-1], tree.nodes[parent].state, [segment])
 
     def _add(self, tree: Tree, parent: int | None, q: np.ndarray, state, segments) -> int:
         node = Node(q, state, self.steer.leaf_key(state, q), parent, tuple(segments))

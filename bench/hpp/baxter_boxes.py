@@ -28,7 +28,6 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-import time
 
 import common
 
@@ -36,10 +35,12 @@ _pre = argparse.ArgumentParser(add_help=False)
 _pre.add_argument("--boxes", type=int, choices=(1, 2, 3), default=1)
 _args, _rest = _pre.parse_known_args()
 K = _args.boxes
-TASK = common.REPO / f"bench/problems/baxter_{K}_boxes.task"
 BAXTER_BASE, TABLE_BASE = (0.0, 0.0, 0.95), (0.9, 0.0, 0.0)
 REVOLUTE = ["head_pan"] + [f"{s}_{j}" for s in ("left", "right") for j in "s0 s1 e0 e1 w0 w1 w2".split()]
 FINGERS = {f"{s}_gripper_{f}_finger_joint": 0.02 if f == "l" else -0.02 for s in "lr" for f in "lr"}
+# Baxter at the start and the goal: arms and head at 0, fingers open; the fingers and the head are locked.
+POSTURE = {f"baxter/{n}": 0.0 for n in REVOLUTE} | {f"baxter/{n}": v for n, v in FINGERS.items()}
+LOCKS = {f"baxter/{n}": v for n, v in FINGERS.items()} | {"baxter/head_pan": 0.0}
 # The task's spots on table.top (centre (0.9, 0, 0.75)): (-0.2, 0), (-0.1, 0), (-0.2, 0.1), i.e. world
 # (0.7, 0), (0.8, 0), (0.7, 0.1); the box centre 2 cm above the top, yaw 0 in the contact frame of its bottom
 # face, which is world yaw -90 deg (read from leafwise's compiled start and goal).
@@ -49,79 +50,33 @@ BOXES = [f"box{i + 1}" for i in range(K)]
 S2 = math.sqrt(0.5)
 # Free-flyer bounds as leafwise computes them (the table top's corners and Baxter's base, 1 m around; read off
 # the compiled task).
-BOX_BOUNDS = [-1.0, 2.28, -1.58, 1.58, -0.25, 1.95] + [-1.0001, 1.0001] * 4
+BOX_BOUNDS = [-1.0, 2.28, -1.58, 1.58, -0.25, 1.95]
 
 
-def build():
-    import numpy as np
-    from pinocchio import SE3
-    from pyhpp.constraints import LockedJoint
-    from pyhpp.manipulation import Device, Graph, Problem
-    from pyhpp.manipulation.constraint_graph_factory import ConstraintGraphFactory, Rule
-    from pyhpp.manipulation.urdf import loadModel
-
-    t0 = time.perf_counter()
-    robot = Device(f"baxter-{K}-boxes")
-    erd = f"{common.ERD}/baxter_description"
-    loadModel(robot, 0, "baxter", "anchor", f"{erd}/urdf/baxter.urdf", f"{erd}/srdf/baxter_manipulation.srdf",
-              SE3(np.identity(3), np.array(BAXTER_BASE)))
-    loadModel(robot, 0, "table", "anchor", str(common.REPO / "specs/models/table.urdf"),
-              str(common.MODELS / "table.srdf"), SE3(np.identity(3), np.array(TABLE_BASE)))
+def load(robot):
+    files = common.erd("baxter_description", "baxter", "baxter_manipulation")
+    common.load(robot, "baxter", "anchor", files, at=BAXTER_BASE)
+    common.load(robot, "table", "anchor", common.own("table"), at=TABLE_BASE)
     for box in BOXES:
-        loadModel(robot, 0, box, "freeflyer", str(common.REPO / "specs/models/box.urdf"),
-                  str(common.MODELS / "box.srdf"), SE3.Identity())
-        robot.setJointBounds(f"{box}/root_joint", BOX_BOUNDS)
-    load_time = time.perf_counter() - t0
-
-    t0 = time.perf_counter()
-    problem = Problem(robot)
-    graph = Graph("graph", robot, problem)
-    graph.errorThreshold(1e-4)
-    graph.maxIterations(40)
-    factory = ConstraintGraphFactory(graph)
-    factory.setGrippers(["baxter/r_gripper", "baxter/l_gripper"])
-    factory.environmentContacts(["table/top"])
-    factory.setObjects(BOXES, [[f"{b}/top"] for b in BOXES], [[f"{b}/bottom"] for b in BOXES])
-    factory.setRules([Rule([".*"], [".*"], True)])
-    factory.generate()
-    locks = {**FINGERS, "head_pan": 0.0}
-    graph.addNumericalConstraintsToGraph(
-        [LockedJoint(robot, f"baxter/{n}", np.array([v])) for n, v in locks.items()])
-    common.configure(robot, problem, graph)
-    graph_time = time.perf_counter() - t0
-    return robot, problem, graph, {"load_time_s": load_time, "graph_time_s": graph_time}
+        common.load(robot, box, "freeflyer", common.own("box"), bounds=BOX_BOUNDS)
 
 
-def configurations(robot, graph):
-    """Start and goal (Baxter at 0, fingers open; the boxes on their spots), projected onto `free`."""
-    import pinocchio as pin
-
-    model = robot.model()
-    main = [s for s in graph.getStateNames() if " > " not in s]  # waypoint states are named "g > h | ..."
-    print(f"{len(graph.getStateNames())} states, {len(main)} main: {main}", file=sys.stderr)
-
-    def q_with(spots):
-        q = pin.neutral(model)
-        for n, v in FINGERS.items():
-            q[model.idx_qs[model.getJointId(f"baxter/{n}")]] = v
-        for box, (x, y) in zip(BOXES, spots, strict=True):
-            i = model.idx_qs[model.getJointId(f"{box}/root_joint")]
-            q[i:i + 7] = [x, y, 0.77, 0.0, 0.0, -S2, S2]
-        return common.in_state(graph, "free", q)
-
-    return q_with(SPOTS[:K]), q_with([SPOTS[g] for g in GOAL_SPOT])
+def graph(robot):
+    """Both grippers, K boxes, every grasp allowed (Rule .* .*), the fingers and the head locked on the whole
+    graph, the graph as generated (loop transitions at weight 0), as in HPP's benchmark."""
+    return common.factory_graph(robot, ["baxter/r_gripper", "baxter/l_gripper"],
+                                {b: (["top"], ["bottom"]) for b in BOXES}, surfaces=["table/top"],
+                                rules=[([".*"], [".*"], True)], locks=LOCKS)
 
 
-def write_leafwise_task(out):
-    """The task with `baxter free` replaced by Baxter's start posture (all 19 joints; the task locks the
-    head and the fingers at these values), imports absolute."""
-    common.leafwise_task(TASK, out, "baxter", "bench/hpp/baxter_boxes.py", "HPP's goal, Baxter back at its start.",
-                         angles=dict.fromkeys(REVOLUTE, 0.0), lengths=FINGERS)
+def boxes_at(spots) -> dict:
+    return {f"{b}/root_joint": [x, y, 0.77, 0.0, 0.0, -S2, S2] for b, (x, y) in zip(BOXES, spots, strict=True)}
 
 
-PROBLEM = common.Problem(f"baxter_{K}_boxes", __doc__.splitlines()[0], build, configurations,
-                         write_leafwise_task)
-
+PROBLEM = common.Problem(
+    f"baxter_{K}_boxes", __doc__.splitlines()[0], load, graph,
+    start=POSTURE | boxes_at(SPOTS[:K]), goal=POSTURE | boxes_at([SPOTS[g] for g in GOAL_SPOT]),
+    task=common.REPO / f"bench/problems/baxter_{K}_boxes.task", robot="baxter", prismatic=frozenset(FINGERS))
 
 if __name__ == "__main__":
     sys.exit(common.run(PROBLEM, _rest))

@@ -1,10 +1,12 @@
 """What the HPP (pyhpp 9.0.2) problem scripts of bench/hpp/ share: the environment, seeding, the timed
 solve, the check of the returned path and the one JSON line a run prints.
 
-A problem script defines its scene and calls `run(Problem(...))`:
+A problem script defines its scene (the models it loads, the graph, start and goal) and calls
+`run(Problem(...))`; the helpers below (load, erd, own, factory_graph, configuration) keep that short:
 
     python bench/hpp/<problem>.py --seed 1 --time-limit 60      # one JSON line on stdout
     python bench/hpp/<problem>.py --write-leafwise-task PATH    # the like-for-like leafwise task
+    python bench/hpp/<problem>.py --describe                    # its joints: bounds, start, goal, locks
 
 It does not import leafwise, and leafwise does not import it: bench/compare.py runs both as processes.
 The JSON line holds: solved, planning_time_s (ManipulationPlanner.solve alone), nodes (HPP's roadmap
@@ -25,7 +27,7 @@ import sys
 import sysconfig
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -75,8 +77,105 @@ def timed_imports() -> float:
     return time.perf_counter() - t0
 
 
+# ---- building a problem ---------------------------------------------------------------------------------
+
+UR_JOINTS = ("shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
+             "wrist_3_joint")  # a UR arm's joints (UR3 and UR5 alike), base to wrist
+ROTATION_BOUNDS = [-1.0001, 1.0001]  # a free root's rotation coordinates (quaternion, or cos and sin)
+
+
+def erd(package: str, urdf: str, srdf: str | None = None) -> tuple[str, str]:
+    """An example-robot-data model: its URDF and SRDF (`srdf` named as `urdf` unless given)."""
+    return f"{ERD}/{package}/urdf/{urdf}.urdf", f"{ERD}/{package}/srdf/{srdf or urdf}.srdf"
+
+
+def own(model: str) -> tuple[str, str]:
+    """One of leafwise's models (specs/models/<model>.urdf) with its HPP semantics, transcribed from its
+    affordance file (bench/hpp/models/<model>.srdf)."""
+    return str(REPO / "specs/models" / f"{model}.urdf"), str(MODELS / f"{model}.srdf")
+
+
+def load(robot, name: str, root_joint: str, files: tuple[str, str], at=(0.0, 0.0, 0.0), yaw: float = 0.0,
+         bounds: list[float] | None = None) -> None:
+    """Load a model into the device as `name` (its joints and frames prefixed `name/`): `root_joint` anchor,
+    freeflyer or planar, `files` its URDF and SRDF (erd, own), placed at `at` turned by `yaw` about z;
+    `bounds` a free root's translation bounds [x_lo, x_hi, y_lo, y_hi(, z_lo, z_hi)] (its rotation
+    coordinates get ROTATION_BOUNDS)."""
+    import numpy as np
+    from pinocchio import SE3, rpy
+    from pyhpp.manipulation.urdf import loadModel
+
+    loadModel(robot, 0, name, root_joint, *files, SE3(rpy.rpyToMatrix(0.0, 0.0, yaw), np.array(at, dtype=float)))
+    if bounds is not None:
+        rotations = {"freeflyer": 4, "planar": 2}[root_joint]
+        robot.setJointBounds(f"{name}/root_joint", list(bounds) + ROTATION_BOUNDS * rotations)
+
+
+LOCKED: dict[str, float] = {}  # the joints factory_graph locked, with their values
+
+
+def factory_graph(robot, grippers: list[str], objects: dict[str, tuple[list[str], list[str]]], *,
+                  surfaces: list[str] = (), rules=None, constraints: Callable | None = None,
+                  locks: dict[str, float] | None = None, loops: tuple[str, ...] = ()):
+    """The problem and the constraint graph of HPP's ConstraintGraphFactory, projecting to 1e-4 in at most 40
+    iterations: `grippers` (full names), `objects` {object: (handles,
+    contacts)} (names inside the object), `surfaces` the environment's contacts (full names), `rules` the
+    factory's [(grippers, handles, allowed)] (regular expressions), `constraints(robot, graph)` -> {name:
+    constraint}: the problem's own, for the factory to use by name (`place_<object>`, ...). Then `locks`
+    {joint: value}: graph-wide LockedJoints (recorded in LOCKED), and `loops`, transitions given weight 1
+    (the factory gives its loops 0, which the planner never picks). Returns (problem, graph), for the script
+    to adjust before run() initialises it."""
+    import numpy as np
+    from pyhpp.constraints import LockedJoint
+    from pyhpp.manipulation import Graph
+    from pyhpp.manipulation import Problem as HppProblem
+    from pyhpp.manipulation.constraint_graph_factory import ConstraintGraphFactory, Rule
+
+    problem = HppProblem(robot)
+    graph = Graph("graph", robot, problem)
+    graph.errorThreshold(1e-4)
+    graph.maxIterations(40)
+    factory = ConstraintGraphFactory(graph, constraints(robot, graph) if constraints else {})
+    factory.setGrippers(list(grippers))
+    if surfaces:
+        factory.environmentContacts(list(surfaces))
+    factory.setObjects(list(objects), [[f"{o}/{h}" for h in hs] for o, (hs, _) in objects.items()],
+                       [[f"{o}/{c}" for c in cs] for o, (_, cs) in objects.items()])
+    if rules is not None:
+        factory.setRules([Rule(list(g), list(h), allowed) for g, h, allowed in rules])
+    factory.generate()
+    if locks:
+        graph.addNumericalConstraintsToGraph([LockedJoint(robot, n, np.array([v])) for n, v in locks.items()])
+        LOCKED.update(locks)
+    for name in loops:
+        graph.setWeight(graph.getTransition(name), 1)
+    return problem, graph
+
+
+
+def configuration(robot, values: dict):
+    """The device's neutral configuration with `values` {joint: coordinates} set (full joint names); a
+    continuous joint (two coordinates, cos and sin) may be given its angle."""
+    import numpy as np
+    import pinocchio as pin
+
+    model = robot.model()
+    q = pin.neutral(model)
+    for name, v in values.items():
+        if not model.existJointName(name):
+            raise KeyError(f"no joint {name!r} in the device")
+        j = model.joints[model.getJointId(name)]
+        v = np.atleast_1d(np.asarray(v, dtype=float))
+        if j.nq == 2 and j.nv == 1 and v.size == 1:
+            v = np.array([np.cos(v[0]), np.sin(v[0])])
+        if v.size != j.nq:
+            raise ValueError(f"{name}: {v.size} values for its {j.nq} coordinates")
+        q[j.idx_q : j.idx_q + j.nq] = v
+    return q
+
+
 def configure(robot, problem, graph) -> None:
-    """The settings both problems use: straight steering, a continuous (Dichotomy) path validation, the
+    """The settings every problem uses: straight steering, a continuous (Dichotomy) path validation, the
     progressive path projector, the graph. Setters are methods in these bindings: `problem.pathValidation
     = x` rebinds the Python attribute and leaves the C++ problem as it was, silently."""
     from pyhpp.core import Dichotomy, Straight
@@ -176,17 +275,24 @@ def emit(result: dict) -> None:
 class Problem:
     """One benchmark problem on the HPP side.
 
-    build() -> (robot, problem, graph, {"load_time_s", "graph_time_s"}), with the imports already done;
-    configurations(robot, graph) -> (q_init, q_goal);
-    write_leafwise_task(path): the leafwise task with the same start and goal;
+    load(robot): the models, into the device (load());
+    graph(robot) -> (problem, graph): the constraint graph, before run() initialises it (factory_graph());
+    start, goal: {joint: coordinates} (configuration()), each projected onto the `free` state;
+    task, robot, prismatic: the leafwise task, whose `<robot> free` goal line `--write-leafwise-task`
+      replaces by the goal's values for the robot's joints (the `prismatic` ones in metres, see
+      leafwise_task), so that both plan to the same goal configuration;
     extra_check(robot, graph, path, q_init, q_goal) -> dict: the problem's own checks of a solved path;
-    a "valid" key in it (False) makes the run invalid."""
+      a "valid" key in it (False) makes the run invalid."""
 
     name: str
     description: str
-    build: Callable
-    configurations: Callable
-    write_leafwise_task: Callable[[Path], None]
+    load: Callable
+    graph: Callable
+    start: dict
+    goal: dict
+    task: Path
+    robot: str
+    prismatic: frozenset[str] = field(default_factory=frozenset)
     extra_check: Callable | None = None
 
 
@@ -196,24 +302,41 @@ def run(p: Problem, argv=None) -> int:
     ap.add_argument("--time-limit", type=float, default=60.0, help="[s]")
     ap.add_argument("--write-leafwise-task", metavar="PATH", type=Path,
                     help="write the leafwise task with HPP's start and goal, then exit")
+    ap.add_argument("--describe", action="store_true",
+                    help="print the problem's joints (bounds, start, goal, locks) as JSON instead of planning")
     args = ap.parse_args(argv)
     if args.write_leafwise_task:
-        p.write_leafwise_task(args.write_leafwise_task)
+        leafwise_task(p, args.write_leafwise_task)
         return 0
     ensure_environment(args.seed)
 
     import_time = timed_imports()
-    robot, problem, graph, times = p.build()
-    q_init, q_goal = p.configurations(robot, graph)
+    from pyhpp.manipulation import Device
+
+    t0 = time.perf_counter()
+    robot = Device(p.name)
+    p.load(robot)
+    load_time = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    problem, graph = p.graph(robot)
+    configure(robot, problem, graph)
+    graph_time = time.perf_counter() - t0
+    states = graph.getStateNames()
+    main = [s for s in states if " > " not in s and " < " not in s]  # waypoints are named "g > h | ..."
+    print(f"{p.name}: {len(states)} states, {len(main)} without the waypoints: {main}", file=sys.stderr)
+    q_init, q_goal = (in_state(graph, "free", configuration(robot, c)) for c in (p.start, p.goal))
     for name, q in (("start", q_init), ("goal", q_goal)):
         ok, why = problem.isConfigValid(q)
         if not ok:
             raise SystemExit(f"{p.name}: the {name} configuration is not valid: {why}")
+    if args.describe:
+        emit(describe(robot, q_init, q_goal))
+        return 0
     out = solve(problem, q_init, q_goal, args.time_limit, args.seed)
     path = out.pop("path")
     result = {"problem": p.name, "solved": path is not None, "planning_time_s": out["planning_time_s"],
-              "nodes": out["nodes"], "import_time_s": import_time, **times, "seed": args.seed,
-              "python_hash_seed": os.environ.get("PYTHONHASHSEED")}
+              "nodes": out["nodes"], "import_time_s": import_time, "load_time_s": load_time,
+              "graph_time_s": graph_time, "seed": args.seed, "python_hash_seed": os.environ.get("PYTHONHASHSEED")}
     if path is None:
         result["error"] = out["error"]
     else:
@@ -228,34 +351,56 @@ def run(p: Problem, argv=None) -> int:
     return 0
 
 
-def leafwise_task(src: Path, out: Path, robot: str, written_by: str, why: str, *,
-                  angles: dict[str, float], lengths: dict[str, float] | None = None,
-                  base: tuple[float, float, float] | None = None) -> None:
-    """Write `src` with `<robot> free` in its goal replaced by HPP's goal configuration of the robot, its
-    imports made absolute (so `out` can live anywhere):
-    - `angles`: revolute (and continuous) joints [rad], written `<robot>.<joint> = <v> deg`;
-    - `lengths`: prismatic joints [m], written `<robot>.<joint> = <v>` (the task language's metres);
-    - `base`: a mobile base's (x, y, yaw) [m, m, rad], written `<robot> at (x, y, 0) rpy (0, 0, <yaw> deg)`.
-    A joint the task locks may be given its start value (leafwise accepts it; another value is an error)."""
+def describe(robot, q_init, q_goal) -> dict:
+    """{"joints": [{name, nq, lower, upper, start, goal, locked}]} in configuration order: what
+    bench/compare.py compares with leafwise's compiled task (bench/compare_check.py)."""
+    model = robot.model()
+    joints = []
+    for jid in range(1, model.njoints):
+        j, name = model.joints[jid], model.names[jid]
+        at = slice(j.idx_q, j.idx_q + j.nq)
+        joints.append({"name": name, "nq": j.nq, "lower": list(model.lowerPositionLimit[at]),
+                       "upper": list(model.upperPositionLimit[at]), "start": list(q_init[at]),
+                       "goal": list(q_goal[at]), "locked": LOCKED.get(name)})
+    return {"joints": joints}
+
+
+def leafwise_task(p: Problem, out: Path) -> None:
+    """Write `p.task` with `<robot> free` in its goal replaced by `p.goal`'s values for the robot's joints
+    (so that the leafwise goal is HPP's goal configuration), its imports made absolute (so `out` can live
+    anywhere): `<robot>.<joint> = <v> deg` for a revolute or continuous joint (an angle), `<robot>.<joint> =
+    <v>` for a prismatic one (`p.prismatic`: metres), `<robot> at (x, y, 0) rpy (0, 0, <yaw> deg)` for a
+    planar base (root_joint: x, y, cos, sin). A joint the task locks may be given its start value (leafwise
+    accepts it; another value is an error). Needs neither pyhpp nor leafwise."""
     import math
     import re
 
-    text = src.read_text()
-    line = f"    {robot} free\n"
+    text = p.task.read_text()
+    line = f"    {p.robot} free\n"
     if line not in text:
-        raise SystemExit(f"{src}: no `{robot} free` line to replace")
-    goal = [f"    {robot}.{n} = {math.degrees(v):.12g} deg" for n, v in angles.items()]
-    goal += [f"    {robot}.{n} = {v:.12g}" for n, v in (lengths or {}).items()]
-    if base is not None:
-        x, y, yaw = base
-        goal.insert(0, f"    {robot} at ({x:.12g}, {y:.12g}, 0) rpy (0, 0, {math.degrees(yaw):.12g} deg)")
+        raise SystemExit(f"{p.task}: no `{p.robot} free` line to replace")
+    goal = []
+    for name, v in p.goal.items():
+        model, _, joint = name.partition("/")
+        if model != p.robot:
+            continue  # another model's: the task's own goal statements place it
+        if joint == "root_joint":
+            x, y, c, s = v
+            yaw = math.degrees(math.atan2(s, c))
+            goal.insert(0, f"    {p.robot} at ({x:.12g}, {y:.12g}, 0) rpy (0, 0, {yaw:.12g} deg)")
+        elif joint in p.prismatic:
+            goal.append(f"    {p.robot}.{joint} = {v:.12g}")
+        else:
+            goal.append(f"    {p.robot}.{joint} = {math.degrees(v):.12g} deg")
     text = text.replace(line, "\n".join(goal) + "\n")
 
     def absolute(m: re.Match) -> str:
-        return f'"{(src.parent / m.group(1)).resolve()}"'
+        return f'"{(p.task.parent / m.group(1)).resolve()}"'
 
     text = "".join(re.sub(r'"([^"]*)"', absolute, t) if t.lstrip().startswith("import ") else t
                    for t in text.splitlines(keepends=True))
-    header = f"# Written by {written_by} from {src.name}: {why}\n"
+    script = Path(sys.argv[0]).resolve()
+    written_by = script.relative_to(REPO) if script.is_relative_to(REPO) else script.name
+    header = f"# Written by {written_by} from {p.task.name}: HPP's goal configuration for {p.robot}.\n"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(header + text)

@@ -23,16 +23,13 @@ from __future__ import annotations
 
 import math
 import sys
-import time
 
 import common
 
-TASK = common.REPO / "specs/door.task"
 UR5_BASE = (0.75, 0.45, 0.0)  # `ur5 at (0.75, 0.45, 0) rpy (0, 0, 180 deg)`
 UR5_YAW = math.pi
-HOME = [0.0, -math.pi / 2, math.pi / 2, -math.pi / 2, -math.pi / 2, 0.0]  # shoulder_pan .. wrist_3
-UR5_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
-              "wrist_3_joint"]
+ARM = dict(zip((f"ur5/{j}" for j in common.UR_JOINTS),
+               (0.0, -math.pi / 2, math.pi / 2, -math.pi / 2, -math.pi / 2, 0.0), strict=True))
 HINGE_START, HINGE_GOAL = 0.0, math.radians(60)
 HINGE = "door/hinge"
 GRASP_STATE = "ur5/gripper grasps door/handle"
@@ -43,58 +40,13 @@ GRASP_STATE = "ur5/gripper grasps door/handle"
 LOOPS = ("Loop | 0-0", "Loop | f")
 
 
-def build():
-    """The device, problem and constraint graph; the times of the model loading and of the graph."""
-    import numpy as np
-    from pinocchio import SE3, rpy
-    from pyhpp.manipulation import Device, Graph, Problem
-    from pyhpp.manipulation.constraint_graph_factory import ConstraintGraphFactory
-    from pyhpp.manipulation.urdf import loadModel
-
-    t0 = time.perf_counter()
-    robot = Device("ur5-door")
-    erd = f"{common.ERD}/ur_description"
-    loadModel(robot, 0, "ur5", "anchor", f"{erd}/urdf/ur5_gripper.urdf", f"{erd}/srdf/ur5_gripper.srdf",
-              SE3(rpy.rpyToMatrix(0.0, 0.0, UR5_YAW), np.array(UR5_BASE)))
-    loadModel(robot, 0, "door", "anchor", str(common.REPO / "specs/models/door.urdf"),
-              str(common.MODELS / "door.srdf"), SE3.Identity())
-    load_time = time.perf_counter() - t0
-
-    t0 = time.perf_counter()
-    problem = Problem(robot)
-    graph = Graph("graph", robot, problem)
-    graph.errorThreshold(1e-4)
-    graph.maxIterations(40)
-    factory = ConstraintGraphFactory(graph)
-    factory.setGrippers(["ur5/gripper"])
-    factory.setObjects(["door"], [["door/handle"]], [[]])
-    factory.generate()
-    for name in LOOPS:
-        graph.setWeight(graph.getTransition(name), 1)
-    common.configure(robot, problem, graph)
-    graph_time = time.perf_counter() - t0
-    return robot, problem, graph, {"load_time_s": load_time, "graph_time_s": graph_time}
+def load(robot):
+    common.load(robot, "ur5", "anchor", common.erd("ur_description", "ur5_gripper"), at=UR5_BASE, yaw=UR5_YAW)
+    common.load(robot, "door", "anchor", common.own("door"))
 
 
-def _q(robot, hinge: float):
-    import numpy as np
-
-    q = np.zeros(7)
-    q[:6] = HOME
-    q[_hinge_index(robot)] = hinge
-    return q
-
-
-def _hinge_index(robot) -> int:
-    names = [n for n in robot.getJointNames() if n != "universe"]
-    if names[:6] != [f"ur5/{n}" for n in UR5_JOINTS] or names[6:] != [HINGE]:
-        raise RuntimeError(f"unexpected joints {names}")
-    return 6
-
-
-def configurations(robot, graph):
-    """Start (door closed) and goal (door at 60 deg), the arm at its start posture in both, in `free`."""
-    return [common.in_state(graph, "free", _q(robot, h)) for h in (HINGE_START, HINGE_GOAL)]
+def graph(robot):
+    return common.factory_graph(robot, ["ur5/gripper"], {"door": (["handle"], [])}, loops=LOOPS)
 
 
 def extra_check(robot, graph, path, q_init, q_goal) -> dict:
@@ -102,7 +54,7 @@ def extra_check(robot, graph, path, q_init, q_goal) -> dict:
     along elementary paths whose both ends hold the handle."""
     import numpy as np
 
-    i = _hinge_index(robot)
+    i = robot.rankInConfiguration[HINGE]
     moved_unheld = 0
     held_moves = 0
     for sub in common.leaves(path):
@@ -137,14 +89,10 @@ def _lock_comparison(graph) -> str:
     return "not found"
 
 
-def write_leafwise_task(out):
-    """The leafwise task with `ur5 free` replaced by the arm's start posture, imports made absolute."""
-    common.leafwise_task(TASK, out, "ur5", "bench/hpp/door.py", "HPP's goal, the arm back at its start.",
-                         angles=dict(zip(UR5_JOINTS, HOME, strict=True)))
-
-
-PROBLEM = common.Problem("door", __doc__.splitlines()[0], build, configurations, write_leafwise_task,
-                         extra_check)
+PROBLEM = common.Problem(
+    "door", __doc__.splitlines()[0], load, graph,
+    start={**ARM, HINGE: HINGE_START}, goal={**ARM, HINGE: HINGE_GOAL},
+    task=common.REPO / "specs/door.task", robot="ur5", extra_check=extra_check)
 
 if __name__ == "__main__":
     sys.exit(common.run(PROBLEM))

@@ -31,102 +31,54 @@ Differences from the leafwise run that a reader of the numbers must keep in mind
 from __future__ import annotations
 
 import sys
-import time
 
 import common
 
-TASK = common.REPO / "bench/problems/pr2_kitchen.task"
 GRIPPER = "pr2/l_gripper"
 SURFACES = ["kitchen/table_top", "kitchen/sink_counter"]
+# The PR2's joints of one degree of freedom (all of them but the base), in the URDF's order.
+ARM = ("shoulder_pan_joint", "shoulder_lift_joint", "upper_arm_roll_joint", "elbow_flex_joint",
+       "forearm_roll_joint", "wrist_flex_joint", "wrist_roll_joint")
+FINGER = ("finger_joint", "finger_tip_joint", "parallel_root_joint")
+PR2_JOINTS = ["torso_lift_joint", "head_pan_joint", "head_tilt_joint", "laser_tilt_mount_joint",
+              *(f"{s}_{j}" for s in "lr" for j in ARM),
+              *(f"{s}_gripper_{f}_{j}" for s in "lr" for f in "lr" for j in FINGER)]
 # HPP's problem locks the left gripper's two finger joints open, on the whole graph.
-FINGERS = {"l_gripper_l_finger_joint": 0.5, "l_gripper_r_finger_joint": 0.5}
+LOCKS = {"pr2/l_gripper_l_finger_joint": 0.5, "pr2/l_gripper_r_finger_joint": 0.5}
 # The PR2 at the start: base at (-3.2, -4) facing +x (the table), torso up 0.2, every other joint 0 (the
 # arms stretched out forward), the locked fingers; at the goal: the same base, torso down, both arms lowered.
-START = {"torso_lift_joint": 0.2, **FINGERS}
-GOAL = {"l_shoulder_lift_joint": 0.5, "l_elbow_flex_joint": -0.5, "r_shoulder_lift_joint": 0.5,
-        "r_elbow_flex_joint": -0.5, **FINGERS}
-BASE_XY_YAW = (-3.2, -4.0, 0.0)
-BASE = [-3.2, -4.0, 1.0, 0.0]  # x, y, cos(yaw), sin(yaw)
-PRISMATIC = {"torso_lift_joint"}
+BASE = {"pr2/root_joint": [-3.2, -4.0, 1.0, 0.0]}  # x, y, cos(yaw), sin(yaw)
+START = BASE | {"pr2/torso_lift_joint": 0.2} | LOCKS
+GOAL = BASE | {f"pr2/{n}": 0.0 for n in PR2_JOINTS} | LOCKS | {
+    "pr2/l_shoulder_lift_joint": 0.5, "pr2/l_elbow_flex_joint": -0.5, "pr2/r_shoulder_lift_joint": 0.5,
+    "pr2/r_elbow_flex_joint": -0.5}
 # Box root poses [x y z qx qy qz qw], yaw 0 in the kitchen (the task's `yaw 90 deg`: measured in the frame of
 # the box's bottom face, turned -90 deg from the box's own). On the table top (z = 0.73) at (-2.5, -4)
 # (`at (-0.1, -0.03)` from the top's centre (-2.4, -3.97)); on the sink counter (z = 0.852) at (-4.8, -4.8)
 # (`at (0.2, -0.18)` from (-5.0, -4.62)); the box's centre is 2 cm above its bottom. (Read off leafwise's
-# compiled start and goal.)
+# compiled start and goal.) HPP's placement keeps a 0.1 mm gap: the projection onto `free` (the box on
+# either surface) lifts the box by about that.
 BOX_START = [-2.5, -4.0, 0.75, 0.0, 0.0, 0.0, 1.0]
 BOX_GOAL = [-4.8, -4.8, 0.872, 0.0, 0.0, 0.0, 1.0]
 # The bounds leafwise computes (the surfaces' corners and the base's start and goal, 1 m around; read off
 # the compiled task): the base's x, y and the box's x, y, z.
 XY_BOUNDS = [-6.26, -1.13, -6.62, -2.2]
-PR2_BOUNDS = XY_BOUNDS + [-1.0001, 1.0001] * 2
-BOX_BOUNDS = XY_BOUNDS + [-1.0, 1.852] + [-1.0001, 1.0001] * 4
 GRASP_STATE = f"{GRIPPER} grasps box/top"
 BOX_STILL = 1e-4  # [m, quaternion units] a change of the box's pose smaller than this is no move
 # The factory creates the loop (transit) transitions with weight 0; HPP's problem gives both weight 1.
 LOOPS = ("Loop | f", "Loop | 0-0")
 
 
-def build():
-    """The device, problem and constraint graph; the times of the model loading and of the graph."""
-    import numpy as np
-    from pinocchio import SE3
-    from pyhpp.constraints import LockedJoint
-    from pyhpp.manipulation import Device, Graph, Problem
-    from pyhpp.manipulation.constraint_graph_factory import ConstraintGraphFactory
-    from pyhpp.manipulation.urdf import loadModel
-
-    t0 = time.perf_counter()
-    robot = Device("pr2-kitchen")
-    erd = f"{common.ERD}/pr2_description"
-    loadModel(robot, 0, "pr2", "planar", f"{erd}/urdf/pr2.urdf", f"{erd}/srdf/pr2_manipulation.srdf",
-              SE3.Identity())
-    loadModel(robot, 0, "box", "freeflyer", str(common.REPO / "specs/models/box.urdf"),
-              str(common.MODELS / "box.srdf"), SE3.Identity())
-    loadModel(robot, 0, "kitchen", "anchor", str(common.REPO / "specs/models/kitchen.urdf"),
-              str(common.MODELS / "kitchen.srdf"), SE3.Identity())
-    robot.setJointBounds("pr2/root_joint", PR2_BOUNDS)
-    robot.setJointBounds("box/root_joint", BOX_BOUNDS)
-    load_time = time.perf_counter() - t0
-
-    t0 = time.perf_counter()
-    problem = Problem(robot)
-    graph = Graph("graph", robot, problem)
-    graph.errorThreshold(1e-4)
-    graph.maxIterations(40)
-    factory = ConstraintGraphFactory(graph)
-    factory.setGrippers([GRIPPER])
-    factory.environmentContacts(SURFACES)
-    factory.setObjects(["box"], [["box/top"]], [["box/bottom"]])
-    factory.generate()
-    graph.addNumericalConstraintsToGraph(
-        [LockedJoint(robot, f"pr2/{n}", np.array([v])) for n, v in FINGERS.items()])
-    for name in LOOPS:
-        graph.setWeight(graph.getTransition(name), 1)
-    common.configure(robot, problem, graph)
-    graph_time = time.perf_counter() - t0
-    return robot, problem, graph, {"load_time_s": load_time, "graph_time_s": graph_time}
+def load(robot):
+    common.load(robot, "pr2", "planar", common.erd("pr2_description", "pr2", "pr2_manipulation"), bounds=XY_BOUNDS)
+    common.load(robot, "box", "freeflyer", common.own("box"), bounds=XY_BOUNDS + [-1.0, 1.852])
+    common.load(robot, "kitchen", "anchor", common.own("kitchen"))
 
 
-def _q(robot, joints: dict[str, float], box):
-    """The neutral configuration with the base at BASE, the PR2's `joints` set and the box at `box`."""
-    import numpy as np
-
-    q = np.array(robot.currentConfiguration(), dtype=float)  # neutral: continuous joints at (1, 0)
-    rank = robot.rankInConfiguration
-    if rank["pr2/root_joint"] != 0 or rank["box/root_joint"] != robot.configSize() - 7:
-        raise RuntimeError(f"unexpected configuration layout {dict(rank)}")
-    q[0:4] = BASE
-    for name, v in joints.items():
-        q[rank[f"pr2/{name}"]] = v
-    q[-7:] = box
-    return q
-
-
-def configurations(robot, graph):
-    """Start and goal, projected onto the `free` state (the box on either surface). HPP's placement keeps a
-    0.1 mm gap between the faces, so the projection lifts the box by about that."""
-    return [common.in_state(graph, "free", _q(robot, joints, box))
-            for joints, box in ((START, BOX_START), (GOAL, BOX_GOAL))]
+def graph(robot):
+    """The left gripper alone, the box on either surface, the fingers locked, the loops at weight 1."""
+    return common.factory_graph(robot, [GRIPPER], {"box": (["top"], ["bottom"])}, surfaces=SURFACES,
+                                locks=LOCKS, loops=LOOPS)
 
 
 def extra_check(robot, graph, path, q_init, q_goal) -> dict:
@@ -136,7 +88,7 @@ def extra_check(robot, graph, path, q_init, q_goal) -> dict:
     import numpy as np
 
     rank = robot.rankInConfiguration
-    fingers = [rank[f"pr2/{n}"] for n in FINGERS]
+    fingers, box = [rank[n] for n in LOCKS], slice(rank["box/root_joint"], rank["box/root_joint"] + 7)
     grasp = graph.getState(GRASP_STATE)
     finger_error = 0.0
     moved_unheld = held_moves = 0
@@ -145,7 +97,7 @@ def extra_check(robot, graph, path, q_init, q_goal) -> dict:
         qs = [sub.eval(t)[0] for t in np.linspace(r.first, r.second, 21)]
         finger_error = max(finger_error, max(float(np.max(np.abs(q[fingers] - 0.5))) for q in qs))
         for a, b in zip(qs[:-1], qs[1:], strict=True):
-            if np.linalg.norm(b[-7:] - a[-7:]) > BOX_STILL:
+            if np.linalg.norm(b[box] - a[box]) > BOX_STILL:
                 if graph.getConfigErrorForState(grasp, a)[1] and graph.getConfigErrorForState(grasp, b)[1]:
                     held_moves += 1
                 else:
@@ -155,29 +107,11 @@ def extra_check(robot, graph, path, q_init, q_goal) -> dict:
             "box_moves_held": held_moves}
 
 
-def write_leafwise_task(out):
-    """The leafwise task with `pr2 free` replaced by HPP's goal: the base at its start, every PR2 joint at
-    its goal value (the locked fingers at theirs), imports made absolute."""
-    joints = _goal_joints()
-    common.leafwise_task(TASK, out, "pr2", "bench/hpp/pr2_kitchen.py", "HPP's goal, the PR2 back at its start.",
-                         angles={n: v for n, v in joints.items() if n not in PRISMATIC},
-                         lengths={n: v for n, v in joints.items() if n in PRISMATIC}, base=BASE_XY_YAW)
-
-
-def _goal_joints() -> dict[str, float]:
-    """Every PR2 joint with one degree of freedom, at HPP's goal value (0 unless GOAL says otherwise)."""
-    arm = ("shoulder_pan_joint", "shoulder_lift_joint", "upper_arm_roll_joint", "elbow_flex_joint",
-           "forearm_roll_joint", "wrist_flex_joint", "wrist_roll_joint")
-    finger = ("finger_joint", "finger_tip_joint", "parallel_root_joint")
-    arms = [f"{s}_{j}" for s in "lr" for j in arm]
-    fingers = [f"{s}_gripper_{f}_{j}" for s in "lr" for f in "lr" for j in finger]
-    names = ["torso_lift_joint", "head_pan_joint", "head_tilt_joint", "laser_tilt_mount_joint", *arms,
-             *fingers]
-    return {n: GOAL.get(n, 0.0) for n in names}
-
-
-PROBLEM = common.Problem("pr2_kitchen", __doc__.splitlines()[0], build, configurations, write_leafwise_task,
-                         extra_check)
+PROBLEM = common.Problem(
+    "pr2_kitchen", __doc__.splitlines()[0], load, graph,
+    start=START | {"box/root_joint": BOX_START}, goal=GOAL | {"box/root_joint": BOX_GOAL},
+    task=common.REPO / "bench/problems/pr2_kitchen.task", robot="pr2", prismatic=frozenset({"torso_lift_joint"}),
+    extra_check=extra_check)
 
 if __name__ == "__main__":
     sys.exit(common.run(PROBLEM))

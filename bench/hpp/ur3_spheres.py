@@ -2,8 +2,8 @@
 
     python bench/hpp/ur3_spheres.py --seed 1 --time-limit 60
 
-Prints one JSON line (see bench/hpp/common.py). Runs in an environment with the `bench` extra (hpp-python,
-hpp-manipulation, ... on pin 4.1.0 / coal 3.0.3); it does not import leafwise. HPP's own benchmark of this
+Prints one JSON line (see bench/hpp/common.py). Runs in an environment with the `bench` extra; it does not
+import leafwise. HPP's own benchmark of this
 problem is hpp-python's tests/benchmarks/ur3-spheres.py (a UR3 at the origin of a ground plane, the balls of
 hpp-environments' construction_set at x = 0.2 and 0.3 m, swapped). Here the scene is the leafwise task's,
 with leafwise's own models (specs/models/sphere.urdf, specs/models/table.urdf) and HPP semantics for the
@@ -45,28 +45,22 @@ Differences from the leafwise run that a reader of the numbers must keep in mind
 - the factory's graph for two objects has level-set transitions (`..._ls`, weight 10, HPP's way across
   crossed foliations: a grasp may take its leaf from nodes already in the roadmap); kept as generated.
   The loops get weight 1 (the factory gives them 0, see LOOPS).
-- HPP's graph edges validate paths with their own discretised check (step 0.05, not settable from these
-  bindings); the script therefore re-checks the returned path itself (common.check_path).
-- no path optimisation: planning alone is timed (pyhpp 9.0.2's RandomShortcut is reported to crash on
-  multi-object paths, and leafwise's planning_time_s leaves its shortcutting out too).
-- nodes are HPP's roadmap nodes (start and goal included); leafwise counts the nodes of its trees.
+- as for ur5_box: HPP's edges validate with a 0.05 discretised check, so common.check_path re-checks the
+  path; planning alone is timed (no RandomShortcut); nodes are HPP's roadmap nodes.
 """
 
 from __future__ import annotations
 
 import math
 import sys
-import time
 
 import common
 
 # The task's numbers (bench/problems/ur3_spheres.task), resolved as leafwise resolves them.
-TASK = common.REPO / "bench/problems/ur3_spheres.task"
 UR3_BASE = (0.0, 0.0, 0.75)  # `ur3 at (0, 0, 0.75)`, on the table top
 TABLE_BASE = (0.0, 0.0, 0.0)  # `table at (0, 0, 0)`
-HOME = [math.pi / 6, -math.pi / 2, math.pi / 2, 0.0, 0.0, 0.0]  # HPP's q_init arm; shoulder_pan .. wrist_3
-UR3_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
-              "wrist_3_joint"]
+ARM = dict(zip((f"ur3/{j}" for j in common.UR_JOINTS), (math.pi / 6, -math.pi / 2, math.pi / 2, 0.0, 0.0, 0.0),
+               strict=True))  # HPP's q_init arm
 SPHERES = ["sphere0", "sphere1"]
 # Ball root poses [x y z qx qy qz qw]. The table's surface frame is the top's centre (0, 0, 0.75), axes the
 # world's; a ball's centre is 2 cm above its contact square, whose contact frame, flipped onto the table, is
@@ -86,7 +80,7 @@ PREPLACE = 0.025  # [m] above the rest: leafwise's preplacement height, the hand
 TOP_HALF_X, TOP_HALF_Y = 0.38, 0.58
 # Free-flyer bounds as leafwise computes them (the table top's corners and the UR3's base, 1 m around; read
 # off the compiled task).
-BALL_BOUNDS = [-1.38, 1.38, -1.58, 1.58, -0.25, 1.75] + [-1.0001, 1.0001] * 4
+BALL_BOUNDS = [-1.38, 1.38, -1.58, 1.58, -0.25, 1.75]
 # The factory creates the loops with weight 0: the planner would then never move the arm alone nor carry a
 # ball inside a leaf, only along grasp and release transitions. leafwise draws its loops like any other
 # transition; here they get weight 1, as in bench/hpp/door.py.
@@ -103,91 +97,63 @@ def _placements(robot, graph) -> dict:
     from pyhpp.constraints import ComparisonType, ComparisonTypes, Implicit, LockedJoint, Transformation
 
     eq0, eq = ComparisonType.EqualToZero, ComparisonType.Equality
-    out = {}
+    z_roll_pitch, x_y_yaw = [False, False, True, True, True, False], [True, True, False, False, False, True]
 
     def types(*t):
         c = ComparisonTypes()
         c[:] = t
         return c
 
+    def rows(name, joint, z, mask, comparison):
+        """`mask`'s rows of the ball's root pose in the world, at height z."""
+        at = SE3(np.identity(3), np.array([0.0, 0.0, z]))
+        return Implicit(Transformation(name, robot, joint, SE3.Identity(), at, mask), types(*[comparison] * 3),
+                        [True] * 3)
+
+    out = {}
     for s in SPHERES:
-        joint = robot.model().getJointId(f"{s}/root_joint")
-        rest = SE3(np.identity(3), np.array([0.0, 0.0, REST_Z]))
-        above = SE3(np.identity(3), np.array([0.0, 0.0, REST_Z + PREPLACE]))
-        n = f"place_{s}"
-        out[n] = Implicit(Transformation(n, robot, joint, SE3.Identity(), rest,
-                                         [False, False, True, True, True, False]), types(eq0, eq0, eq0), [True] * 3)
-        out[n + "/complement"] = Implicit(
-            Transformation(n + "/complement", robot, joint, SE3.Identity(), rest,
-                           [True, True, False, False, False, True]), types(eq, eq, eq), [True] * 3)
+        joint, n = robot.model().getJointId(f"{s}/root_joint"), f"place_{s}"
+        out[n] = rows(n, joint, REST_Z, z_roll_pitch, eq0)
+        out[n + "/complement"] = rows(n + "/complement", joint, REST_Z, x_y_yaw, eq)
         out[n + "/hold"] = LockedJoint(robot, f"{s}/root_joint", np.array([0, 0, REST_Z, 0, 0, 0, 1.0]),
                                        types(eq, eq, eq0, eq0, eq0, eq))
         graph.registerConstraints(out[n], out[n + "/complement"], out[n + "/hold"])
-        pn = f"preplace_{s}"
-        out[pn] = Implicit(Transformation(pn, robot, joint, SE3.Identity(), above,
-                                          [False, False, True, True, True, False]), types(eq0, eq0, eq0), [True] * 3)
+        out[f"preplace_{s}"] = rows(f"preplace_{s}", joint, REST_Z + PREPLACE, z_roll_pitch, eq0)
     return out
 
 
-def build():
-    """The device, problem and constraint graph; the times of the model loading and of the graph."""
-    import numpy as np
-    from pinocchio import SE3
-    from pyhpp.manipulation import Device, Graph, Problem
-    from pyhpp.manipulation.constraint_graph_factory import ConstraintGraphFactory
-    from pyhpp.manipulation.urdf import loadModel
-
-    t0 = time.perf_counter()
-    robot = Device("ur3-spheres")
-    erd = f"{common.ERD}/ur_description"
-    loadModel(robot, 0, "ur3", "anchor", f"{erd}/urdf/ur3_gripper.urdf", f"{erd}/srdf/ur3_gripper.srdf",
-              SE3(np.identity(3), np.array(UR3_BASE)))
+def load(robot):
+    common.load(robot, "ur3", "anchor", common.erd("ur_description", "ur3_gripper"), at=UR3_BASE)
     for s in SPHERES:
-        loadModel(robot, 0, s, "freeflyer", str(common.REPO / "specs/models/sphere.urdf"),
-                  str(common.MODELS / "sphere.srdf"), SE3.Identity())
-        robot.setJointBounds(f"{s}/root_joint", BALL_BOUNDS)
-    loadModel(robot, 0, "table", "anchor", str(common.REPO / "specs/models/table.urdf"),
-              str(common.MODELS / "table.srdf"), SE3(np.identity(3), np.array(TABLE_BASE)))
+        common.load(robot, s, "freeflyer", common.own("sphere"), bounds=BALL_BOUNDS)
+    common.load(robot, "table", "anchor", common.own("table"), at=TABLE_BASE)
     for s in SPHERES:
         mask = list(robot.handles()[f"{s}/handle"].mask)
         if mask != HANDLE_MASK:
             raise RuntimeError(f"{s}/handle: mask {mask} read from the SRDF, expected {HANDLE_MASK}")
-    load_time = time.perf_counter() - t0
-
-    t0 = time.perf_counter()
-    problem = Problem(robot)
-    graph = Graph("graph", robot, problem)
-    graph.errorThreshold(1e-4)
-    graph.maxIterations(40)
-    constraints = _placements(robot, graph)
-    factory = ConstraintGraphFactory(graph, constraints)  # it takes place_<ball>, preplace_<ball> from these
-    factory.setGrippers(["ur3/gripper"])
-    factory.setObjects(SPHERES, [[f"{s}/handle"] for s in SPHERES], [[] for _ in SPHERES])
-    factory.generate()
-    for i, s in enumerate(SPHERES):  # lift (grasp at rest -> preplacement) and set down vertically
-        complement = [constraints[f"place_{s}/complement"]]
-        graph.addNumericalConstraintsToTransition(graph.getTransition(f"ur3/gripper > {s}/handle | f_23"),
-                                                  complement)
-        graph.addNumericalConstraintsToTransition(graph.getTransition(f"ur3/gripper < {s}/handle | 0-{i}_32"),
-                                                  complement)
-    for name in LOOPS:
-        graph.setWeight(graph.getTransition(name), 1)
-    common.configure(robot, problem, graph)
-    graph_time = time.perf_counter() - t0
-    return robot, problem, graph, {"load_time_s": load_time, "graph_time_s": graph_time}
 
 
-def _q(robot, balls: dict):
-    names = [n for n in robot.getJointNames() if n != "universe"]
-    expected = [f"ur3/{n}" for n in UR3_JOINTS] + [f"{s}/root_joint" for s in SPHERES]
-    if names != expected:
-        raise RuntimeError(f"unexpected joints {names}")
-    return HOME + [v for s in SPHERES for v in balls[s][:2] + [REST_Z] + balls[s][3:]]
+def graph(robot):
+    """The factory's graph on this script's placements (it takes place_<ball>, preplace_<ball> from them),
+    the lifts (grasp at rest <-> preplacement) keeping the ball's x, y, yaw, the loops at weight 1."""
+    made = {}
+
+    def constraints(robot, graph):
+        made.update(_placements(robot, graph))
+        return made
+
+    problem, graph = common.factory_graph(robot, ["ur3/gripper"], {s: (["handle"], []) for s in SPHERES},
+                                          constraints=constraints, loops=LOOPS)
+    for i, s in enumerate(SPHERES):  # lift and set down vertically
+        complement = [made[f"place_{s}/complement"]]
+        for edge in (f"ur3/gripper > {s}/handle | f_23", f"ur3/gripper < {s}/handle | 0-{i}_32"):
+            graph.addNumericalConstraintsToTransition(graph.getTransition(edge), complement)
+    return problem, graph
 
 
-def configurations(robot, graph):
-    """Start and goal (the balls 0.1 mm above leafwise's rest), checked to be in the `free` state."""
-    return [common.in_state(graph, "free", _q(robot, balls)) for balls in (START, GOAL)]
+def balls_at(balls: dict) -> dict:
+    """The balls' root poses, at HPP's rest height (0.1 mm above leafwise's rest)."""
+    return {f"{s}/root_joint": balls[s][:2] + [REST_Z] + balls[s][3:] for s in SPHERES}
 
 
 def extra_check(robot, graph, path, q_init, q_goal) -> dict:
@@ -197,7 +163,7 @@ def extra_check(robot, graph, path, q_init, q_goal) -> dict:
     ball is grasped (the swap with one gripper needs three grasps at least, one ball twice)."""
     import numpy as np
 
-    iq = {s: 6 + 7 * k for k, s in enumerate(SPHERES)}
+    iq = {s: robot.rankInConfiguration[f"{s}/root_joint"] for s in SPHERES}
     off, grasps = 0, {s: 0 for s in SPHERES}
     state = graph.getStateFromConfiguration(q_init)
     for sub in common.leaves(path):
@@ -218,14 +184,9 @@ def extra_check(robot, graph, path, q_init, q_goal) -> dict:
     return {"valid": off == 0, "rest_off_table": off, "grasps": grasps}
 
 
-def write_leafwise_task(out):
-    """The leafwise task with `ur3 free` replaced by the arm's start posture, imports made absolute."""
-    common.leafwise_task(TASK, out, "ur3", "bench/hpp/ur3_spheres.py", "HPP's goal, the arm back at its start.",
-                         angles=dict(zip(UR3_JOINTS, HOME, strict=True)))
-
-
-PROBLEM = common.Problem("ur3_spheres", __doc__.splitlines()[0], build, configurations, write_leafwise_task,
-                         extra_check)
+PROBLEM = common.Problem(
+    "ur3_spheres", __doc__.splitlines()[0], load, graph, start=ARM | balls_at(START), goal=ARM | balls_at(GOAL),
+    task=common.REPO / "bench/problems/ur3_spheres.task", robot="ur3", extra_check=extra_check)
 
 if __name__ == "__main__":
     sys.exit(common.run(PROBLEM))

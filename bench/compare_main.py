@@ -3,6 +3,8 @@
 For a problem P (bench/hpp/P.py holds its HPP side):
 - the leafwise task is the one `bench/hpp/P.py --write-leafwise-task` writes: the spec with the goal that
   HPP gets (one configuration: the robot's goal joints fixed), so both plan the same start to the same goal;
+  bench/compare_check.py then compares the two sides' joints (bounds, start, goal, locks) and says what
+  differs, before any run;
 - leafwise: `python -m leafwise.cli.main run TASK --seed N --no-rrd --quiet --time-limit T --out PLAN`
   (bench/runs.py's run_once: timed with wait4, the plan read, `plan verify` run on a solved plan), then
   bench/compare_setup.py in a process of its own for the import and compile times the plan file lacks;
@@ -27,7 +29,7 @@ from dataclasses import dataclass, field
 from datetime import datetime
 from pathlib import Path
 
-from . import compare_ompl, compare_report
+from . import compare_check, compare_ompl, compare_report
 from .machine import this_machine
 from .runs import CRASHED, GRACE_FACTOR, GRACE_S, SOLVED, UNSOLVED, Run, _run_process, run_once
 
@@ -248,10 +250,24 @@ def main(argv=None) -> int:
     hpp = hpp_versions(python)
     command = shlex.join(["python", "bench/compare.py", *(argv if argv is not None else sys.argv[1:])])
     seeds = range(args.first_seed, args.first_seed + args.seeds)
-    results = {}
+    results, checks = {}, {}
     for problem in problems:
         task = work / f"{problem}.task"
         subprocess.run([sys.executable, *hpp_script(problem), "--write-leafwise-task", str(task)], check=True)
+        checks[problem] = compare_check.check(
+            [python, *hpp_script(problem), "--describe"],
+            [sys.executable, str(REPO / "bench" / "compare_setup.py"), str(task), "--describe"],
+        )
+        print(
+            f"{problem}: "
+            + (
+                "WARNING, the two sides differ:\n  " + "\n  ".join(checks[problem])
+                if checks[problem]
+                else "both sides have the same joints, bounds, start, goal and locked joints"
+            ),
+            file=sys.stderr,
+            flush=True,
+        )
         plans = work / problem
         plans.mkdir(exist_ok=True)
         started, t0 = datetime.now().isoformat(timespec="seconds"), time.perf_counter()
@@ -307,6 +323,7 @@ def main(argv=None) -> int:
         repo=REPO,
         specs=SPECS,
         hpp_commands={p: shlex.join(_relative(hpp_script(p))) for p in problems},
+        checks=checks,
     )
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(md)

@@ -89,9 +89,9 @@ to it. For all of them:
   9.0.2 exposes no task target), so each leafwise task is run as its HPP script writes it
   (`--write-leafwise-task`), the robot's `free` goal replaced by HPP's goal posture (and a mobile base's
   goal pose): the leafwise specs themselves leave the robot free at the goal, an easier problem;
-- the models, start, goal, locked joints and free bodies' bounds are the same (the bounds are leafwise's:
-  the fixed surfaces' corners, the fixed robots' bases and the mobile bases' start and goal, 1 m around,
-  given to HPP by each script);
+- the models, start, goal, locked joints and joint bounds are the same, which bench/compare_check.py checks
+  before the runs (a free body's bounds are leafwise's: the fixed surfaces' corners, the fixed robots' bases
+  and the mobile bases' start and goal, 1 m around, given to HPP by each script);
 - HPP's graph edges validate with their own discretised check (see the note above); its paths are re-checked
   by each script, leafwise's plans by `plan verify`;
 - neither side optimises its path in the timed planning (leafwise shortcuts afterwards, outside
@@ -227,9 +227,10 @@ def markdown(
     repo,
     specs,
     hpp_commands,
+    checks,
 ) -> str:
     """The page: `specs` and `hpp_commands` name each problem's leafwise spec and HPP script (with its
-    arguments), by problem."""
+    arguments), `checks` what bench/compare_check.py found different between the two sides, by problem."""
     soft = ", ".join(f"{k} {v}" for k, v in machine.versions.items())
     hsoft = ", ".join(f"{k} {v}" for k, v in hpp.items())
     out = [
@@ -287,6 +288,7 @@ def markdown(
             f"leafwise spec `{specs.get(problem, '?')}`, run as `{task}`; HPP `{hpp_commands[problem]}`; "
             f"time limit {args.time_limit:g} s, {len(pairs)} seeds.",
             "",
+            *_check_lines(checks.get(problem)),
             *_md_table(f),
             "",
             f"**Ratio of median planning times (leafwise / HPP): {_t(f['ratio'], 2)}** (solved runs only: "
@@ -302,6 +304,23 @@ def markdown(
             out += ["Runs to look at:", "", "```", *bad, "```", ""]
     out += [COMMON_NOTES]
     return "\n".join(out)
+
+
+def _check_lines(found) -> list[str]:
+    if found is None:
+        return []
+    if not found:
+        return [
+            "Checked before the runs (`bench/compare_check.py`): both sides have the same joints, bounds, "
+            "start, goal and locked joints.",
+            "",
+        ]
+    return [
+        "**The two sides differ** (`bench/compare_check.py`, before the runs):",
+        "",
+        *(f"- {line}" for line in found),
+        "",
+    ]
 
 
 def median(values):

@@ -3,6 +3,7 @@ imports and compiles a task as `plan run --no-rrd` does (without visual meshes: 
 nothing), and prints {import_time_s, compile_time_s} as JSON.
 
     python bench/compare_setup.py TASK
+    python bench/compare_setup.py TASK --describe    # the task's joints instead (bench/compare_check.py)
 
 bench/compare.py runs it beside each leafwise run (in its own process, untimed by the run) so the table can
 say where a `plan` process's time goes: interpreter start, imports, compile (models, graph, projectors),
@@ -14,18 +15,25 @@ from __future__ import annotations
 import json
 import sys
 import time
+from pathlib import Path
 
 
 def main(argv=None) -> int:
-    task = (argv or sys.argv[1:])[0]
+    task, *flags = argv or sys.argv[1:]
     t0 = time.perf_counter()
     from leafwise.compiler.compile import compile_task
     from leafwise.runtime.plan_file import plan_to_json  # noqa: F401
     from leafwise.runtime.planner import Planner  # noqa: F401  (imported by `plan run` too)
 
     t1 = time.perf_counter()
-    compile_task(task, visuals=False)  # as `plan run --no-rrd` (bench/runs.py's run) compiles it
+    compiled = compile_task(task, visuals=False)  # as `plan run --no-rrd` (bench/runs.py's run) compiles it
     t2 = time.perf_counter()
+    if flags == ["--describe"]:  # the task's joints, for bench/compare_check.py
+        sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # so that `bench` imports as a package
+        from bench.compare_check import leafwise_joints
+
+        print(json.dumps(leafwise_joints(compiled)), flush=True)
+        return 0
     print(json.dumps({"import_time_s": t1 - t0, "compile_time_s": t2 - t1}), flush=True)
     return 0
 

@@ -97,18 +97,25 @@ class Planner:
         return result
 
     def _one_step(self, iteration: int):
+        """Both trees extend towards one q_rand, and from a state both reach they draw the same transition:
+        a motion whose end depends on q_rand alone (a box put down wherever the arm is) then ends in the
+        same leaf in both trees, the bridge their join needs (common random numbers; each tree alone
+        still draws by the state's probabilities)."""
         q_rand = sample_configuration(self.model, self.rng)
+        drawn: dict[str, int] = {}
         for tree in self.trees:
             for state_name in tree.states():
                 state = self.problem.graph.by_name[state_name]
                 near = tree.nearest(state_name, q_rand)
                 transitions = self.problem.graph.transitions[state_name]
-                p = (
-                    self.adaptive.probabilities(state_name)
-                    if self.adaptive
-                    else self.problem.graph.probabilities(state)
-                )
-                k = self.rng.choice(len(transitions), p=p)
+                if state_name not in drawn:
+                    p = (
+                        self.adaptive.probabilities(state_name)
+                        if self.adaptive
+                        else self.problem.graph.probabilities(state)
+                    )
+                    drawn[state_name] = self.rng.choice(len(transitions), p=p)
+                k = drawn[state_name]
                 new = self._extend(tree, near, transitions[k], q_rand)
                 if self.adaptive:
                     node = tree.nodes[new] if new is not None else None

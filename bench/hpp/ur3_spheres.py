@@ -20,7 +20,8 @@ down vertically, as leafwise's `lift` and `place` edges do. With the factory's C
 solves a single ball move (seed 1: 1.3 s) but not the swap: 0 of seeds 1-3 in 30 s; seed 1 stays unsolved
 in 30 s with loop weights 0, with the level-set transitions at weight 0, with the lift complements added,
 with the benchmark's arm bounds, with a 3 cm contact square. With this placement: seeds 2 and 3 in 15 and
-10 s, seed 1 not in 30 s. The placement is the top's plane, not its polygon: extra_check verifies that every
+10 s, seed 1 not in 30 s (balls' z bounds from -1.02 m; with leafwise's, from -0.25 m: seed 2 in 24 s, seed
+1 still not in 30 s). The placement is the top's plane, not its polygon: extra_check verifies that every
 ball at rest along the path lies over the polygon (leafwise's constraint), so a ball set down past the
 table's edge cannot pass. The preplacement is 2.5 cm above the rest (leafwise's: the handle's clearance;
 the factory's default is 5 cm, with which seed 1 is solved in 16 s).

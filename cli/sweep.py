@@ -11,7 +11,7 @@ from pathlib import Path
 
 from leafwise.compiler.errors import CompileError
 
-from .sweep_grid import ADAPTIVE, DEFAULT_VALUES, RunsFile, grid, label, row_key, run_task, summarize
+from .sweep_grid import ADAPTIVE, DEFAULT_VALUES, RunsFile, RunTask, grid, label, row_key, run_task, summarize
 
 EXIT_DONE, EXIT_RUN_ERRORS = 0, 1
 
@@ -109,7 +109,9 @@ def sweep(args) -> int:
     from leafwise.compiler.compile import compile_task
 
     cfg = config(args)
-    compile_task(str(cfg.spec), visuals=False)  # a mistake in the spec is reported once, here, not in every run
+    compile_task(
+        str(cfg.spec), visuals=False
+    )  # a mistake in the spec is reported once, here, not in every run
     runs = RunsFile(cfg.out / "runs.csv")
     tasks = cfg.tasks()
     _check_resumable(runs.read(), cfg)
@@ -121,8 +123,40 @@ def sweep(args) -> int:
         return 130
     keys = {t.key for t in tasks}
     rows = [r for r in runs.read() if row_key(r) in keys]
-    write_outputs(cfg, summarize(rows), say=(lambda _: None) if args.quiet else print)
+    cells = summarize(rows)
+    held = {}
+    if cfg.adaptive and (best := best_point(cells)) is not None:
+        held_tasks = held_out(cfg, best)
+        try:
+            execute(
+                held_tasks, runs, backend(cfg), progress=Progress(len(held_tasks), enabled=progress.enabled)
+            )
+        except KeyboardInterrupt:
+            print(
+                f"\ninterrupted: the runs done are in {runs.path}; the same command resumes", file=sys.stderr
+            )
+            return 130
+        held_keys = {t.key for t in held_tasks}
+        held_rows = [r for r in runs.read() if row_key(r) in held_keys]
+        rows += held_rows
+        held = summarize(held_rows)
+    write_outputs(cfg, cells, say=(lambda _: None) if args.quiet else print, held=held)
     return EXIT_RUN_ERRORS if any(r["error"] for r in rows) else EXIT_DONE
+
+
+def best_point(cells: dict):
+    """The grid point with the fewest timeouts, then the lowest median time (None: no grid run yet)."""
+    fixed = sorted((c for k, c in cells.items() if k != (ADAPTIVE, ADAPTIVE)), key=_rank)
+    return fixed[0] if fixed else None
+
+
+def held_out(cfg: SweepConfig, best) -> list[RunTask]:
+    """The best grid point and the adaptive mode again, on seeds N+1..2N that chose neither: the best of
+    49 noisy medians is biased low (it was picked because its seeds were lucky), fresh seeds are not."""
+    seeds = range(cfg.seeds + 1, 2 * cfg.seeds + 1)
+    spec = str(cfg.spec.resolve())
+    a, b = float(best.p_h_nh), float(best.p_nh_h)
+    return [RunTask(spec, p, q, s, cfg.time_limit) for s in seeds for p, q in ((a, b), (None, None))]
 
 
 def backend(cfg: SweepConfig):
@@ -216,11 +250,11 @@ def _duration(seconds: float) -> str:
 
 
 # -- the report ----------------------------------------------------------------------------------------------
-def write_outputs(cfg: SweepConfig, cells: dict, say) -> None:
+def write_outputs(cfg: SweepConfig, cells: dict, say, held: dict | None = None) -> None:
     """DIR/report.md and the plots (when matplotlib is there); the report printed through `say`."""
     from leafwise.runtime.atomic import write_text_atomic
 
-    text = report_text(cfg, cells)
+    text = report_text(cfg, cells, held or {})
     write_text_atomic(cfg.out / "report.md", text)
     say(text.rstrip())
     try:
@@ -234,7 +268,7 @@ def write_outputs(cfg: SweepConfig, cells: dict, say) -> None:
     say("plots: " + ", ".join(str(p) for p in written))
 
 
-def report_text(cfg: SweepConfig, cells: dict) -> str:
+def report_text(cfg: SweepConfig, cells: dict, held: dict | None = None) -> str:
     n = len(cfg.values)
     series = ", and an adaptive series (the spec's probabilities as priors)" if cfg.adaptive else ""
     lines = [
@@ -253,12 +287,38 @@ def report_text(cfg: SweepConfig, cells: dict) -> str:
     keys = [(label(a), label(b)) for a in cfg.values for b in cfg.values]
     keys += [(ADAPTIVE, ADAPTIVE)] * cfg.adaptive
     lines += [_table_row(cells[k]) for k in keys if k in cells]
-    return "\n".join(lines + [""] + _verdict(cells)) + "\n"
+    return "\n".join(lines + [""] + _verdict(cells) + _held_out_text(cfg, held or {})) + "\n"
 
 
-def _table_row(c) -> str:
-    return (
-        f"| {c.p_h_nh} | {c.p_nh_h} | {c.runs} | {c.timeout_rate:.0%} | {c.errors} | {c.mean_time:.2f} | "
+def _held_out_text(cfg: SweepConfig, held: dict) -> list[str]:
+    adaptive = held.get((ADAPTIVE, ADAPTIVE))
+    fixed = [c for k, c in held.items() if k != (ADAPTIVE, ADAPTIVE)]
+    if adaptive is None or not fixed:
+        return []
+    best = fixed[0]
+    return [
+        "",
+        f"## Held-out seeds {cfg.seeds + 1}..{2 * cfg.seeds}",
+        "",
+        "The best grid point was chosen on seeds 1..N, so its figures are the luckiest of many; here it and",
+        "the adaptive mode run again on seeds that chose neither.",
+        "",
+        "| series | runs | timeouts | errors | mean time [s] | median time [s] | mean nodes "
+        "| mean e_distri | mean e_foliation |",
+        "|" + "---|" * 9,
+        _table_row(best, f"best grid point ({best.p_h_nh}, {best.p_nh_h})"),
+        _table_row(adaptive, "adaptive"),
+        "",
+        f"Adaptive on held-out seeds: {adaptive.timeout_rate:.0%} timeouts, median {adaptive.median_time:.2f} s "
+        f"{_versus(adaptive, best)}.",
+    ]
+
+
+def _table_row(c, first: str | None = None) -> str:
+    """A cell's row of the report's table: its two probabilities first, or `first` in one column."""
+    head = f"| {first} |" if first is not None else f"| {c.p_h_nh} | {c.p_nh_h} |"
+    return head + (
+        f" {c.runs} | {c.timeout_rate:.0%} | {c.errors} | {c.mean_time:.2f} | "
         f"{c.median_time:.2f} | {c.mean_nodes:.0f} | {c.mean_e_distri:.4f} | {c.mean_e_foliation:.4f} |"
     )
 

@@ -187,3 +187,17 @@ def test_dask_worker_killed_mid_run_is_retried_then_recorded_never_lost(dask_sch
     assert len(rows) == 4 and (tmp_path / "died-once").exists()
     victim = rows["0.25", "0.25", 1]
     assert (victim["solved"], victim["error"]) == (("false", WORKER_DIED) if always else ("true", ""))
+
+
+def test_adaptive_sweep_reruns_the_best_point_and_adaptive_on_held_out_seeds(tmp_path):
+    out = tmp_path / "adaptive.sweep"
+    flags = ["--values", "0.25,0.75", "--seeds", "1", "--time-limit", "5", "--adaptive", "--quiet"]
+    assert main(["sweep", str(PICK_PLACE), *flags, "--out", str(out), "--jobs", "1"]) == 0
+    rows = rows_of(out)
+    grid_rows = [r for r in rows if int(r["seed"]) == 1]
+    held = sorted((r["p_h_nh"], r["p_nh_h"]) for r in rows if int(r["seed"]) == 2)
+    assert len(grid_rows) == 5 and len(held) == 2 and ("adaptive", "adaptive") in held
+    report = (out / "report.md").read_text()
+    assert "## Held-out seeds 2..2" in report and "Adaptive on held-out seeds:" in report
+    best = report.split("Best: P(H→NH) = ")[1].split(",")[0]
+    assert any(p == best for p, _ in held if p != "adaptive")

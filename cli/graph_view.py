@@ -7,13 +7,18 @@ from leafwise.runtime.graph import ConstraintGraph
 
 def render_text(graph: ConstraintGraph) -> str:
     """States (main first) with their constraints, then the transitions out of each main state."""
-    lines = [
+    everywhere = {id(c) for c in graph.global_constraints}
+    lines = []
+    if graph.global_constraints:  # listed once, not in every state (a humanoid's balance, locked joints)
+        lines.append("in every state: " + ", ".join(c.name for c in graph.global_constraints))
+    lines.append(
         f"states ({len(graph.main_states())} main, {len(graph.states) - len(graph.main_states())} waypoints):"
-    ]
+    )
     for s in graph.states:
         tag = "waypoint" if s.waypoint else f"priority {s.priority}"
         lines.append(f"  {s.name}  [{tag}]")
-        lines.append("      constraints: " + (", ".join(c.name for c in s.constraints) or "-"))
+        own = [c.name for c in s.constraints if id(c) not in everywhere]
+        lines.append("      constraints: " + (", ".join(own) or "-"))
         lines.append("      leaf:        " + (", ".join(c.name for c in s.leaf_constraints) or "-"))
     lines.append(f"edges ({len(graph.edges)}), by transition:")
     for state in graph.main_states():

@@ -234,3 +234,10 @@ def test_verify_of_a_plan_that_moves_a_locked_joint_exits_1(capsys, locked_plan,
     tampered.write_text(json.dumps(data), encoding="utf-8")
     code, _, err = run(capsys, "verify", tampered)
     assert code == 1 and "locked joint baxter/head_pan" in err
+
+
+def test_graph_lists_the_constraints_of_every_state_once(capsys):
+    code, out, _ = run(capsys, "graph", BAXTER_1_BOX)
+    assert code == 0
+    assert out.splitlines()[0].startswith("in every state: locked baxter.head_pan, ")
+    assert out.count("locked baxter.head_pan") == 1

@@ -26,7 +26,8 @@ def render_text(graph: ConstraintGraph) -> str:
             lines.append(f"  {t.probability:.3f}  {t.name}  ({t.kind}: {state.name} -> {t.target.name})")
             for e in t.edges:
                 lines.append(f"           {e.name}: {e.source.name} -> {e.target.name}")
-                lines.append("             keeps: " + (", ".join(c.name for c in e.path_constraints) or "-"))
+                kept = [c.name for c in e.path_constraints if id(c) not in everywhere]
+                lines.append("             keeps: " + (", ".join(kept) or "-"))
     return "\n".join(lines) + "\n"
 
 

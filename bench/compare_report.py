@@ -261,7 +261,9 @@ def markdown(
         "imports, model loading and graph building. min / median / max are over every run that gave a "
         "result, an unsolved run counting at the time it gave up (the time limit).",
         "- **load + graph**: leafwise's `compile_task` (parse, resolve, load the models, build the graph "
-        "and its projectors) without visual meshes, as `plan run --no-rrd` compiles, timed in a separate "
+        "and its projectors) without visual meshes, as `plan run --no-rrd` compiles, and the planner's "
+        "construction (every edge's constraint set and broadphase, as HPP's graph `initialize` builds its "
+        "solvers), timed in a separate "
         "process (`bench/compare_setup.py`) because the plan file does not hold it; HPP's model loading + "
         "graph factory + problem settings, timed in the run.",
         "- **imports**: leafwise's `leafwise.compiler.compile` + `leafwise.runtime.planner`; HPP's pyhpp, "

@@ -1,6 +1,7 @@
 """leafwise's set-up times, which its plan file does not hold: one process that imports what `plan run`
 imports and compiles a task as `plan run --no-rrd` does (without visual meshes: bench/runs.py's runs record
-nothing), and prints {import_time_s, compile_time_s} as JSON.
+nothing), builds the planner (its constraint sets and broadphases, as HPP's graph initialize builds its
+solvers: outside the planning time on both sides) and prints {import_time_s, compile_time_s} as JSON.
 
     python bench/compare_setup.py TASK
     python bench/compare_setup.py TASK --describe    # the task's joints instead (bench/compare_check.py)
@@ -23,7 +24,7 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     from leafwise.compiler.compile import compile_task
     from leafwise.runtime.plan_file import plan_to_json  # noqa: F401
-    from leafwise.runtime.planner import Planner  # noqa: F401  (imported by `plan run` too)
+    from leafwise.runtime.planner import Planner
 
     t1 = time.perf_counter()
     compiled = compile_task(task, visuals=False)  # as `plan run --no-rrd` (bench/runs.py's run) compiles it
@@ -34,7 +35,9 @@ def main(argv=None) -> int:
 
         print(json.dumps(leafwise_joints(compiled)), flush=True)
         return 0
-    print(json.dumps({"import_time_s": t1 - t0, "compile_time_s": t2 - t1}), flush=True)
+    Planner(compiled.problem, compiled.settings)  # builds every edge's solver, as HPP's graph initialize
+    t3 = time.perf_counter()
+    print(json.dumps({"import_time_s": t1 - t0, "compile_time_s": t3 - t1}), flush=True)
     return 0
 
 

@@ -82,13 +82,13 @@ class GraphBuilder:
 
     def fixed(self, m: Mode) -> tuple:
         grasps = [self.factory.grasp(g, h) for g, h in m.grasps]
+        grasps += [c for g, h in m.grasps if (c := self.factory.grasp_complement(g, h)) is not None]
         rests = [self.factory.placement(o, s) for o, s in m.rests]
         return self.global_constraints + tuple(grasps + rests)
 
     def leaf(self, m: Mode) -> tuple:
         held = self.held_objects(m)
-        comps = [c for g, h in m.grasps if (c := self.factory.grasp_complement(g, h)) is not None]
-        comps += [self.factory.placement_complement(o, s) for o, s in m.rests]
+        comps = [self.factory.placement_complement(o, s) for o, s in m.rests]
         for o in self.spec.objects:
             if o.articulated and o.name not in held:
                 comps += list(self.factory.locked_joints(o.name))
@@ -139,9 +139,8 @@ class GraphBuilder:
         surface = next((s for o, s in a.rests if o == obj), None)  # None: held already, or articulated
         ca, cb, both = sa.allowed_contacts, sb.allowed_contacts, sa.allowed_contacts | sb.allowed_contacts
         pa, pb = self.path(a), self.path(b)
-        # A handle with free rows (a ball turning about the approach axis): the approach keeps the grasp
-        # complement where the pregrasp leaves it (0), so every grasp lands in the same leaf of the
-        # holding state instead of one per leftover projection error.
+        # A handle with free rows (a ball turning about the approach axis): the approach already holds
+        # them at the handle's pose (see ProjectorFactory.grasp_complement), as the holding state does.
         complement = self.factory.grasp_complement(g, h)
         approach = pa + (complement,) if complement is not None else pa
         pre = State(

@@ -46,6 +46,10 @@ class ProjectorFactory:
         )
 
     def grasp_complement(self, g: str, h: str) -> RelativePose | None:
+        """The rows a handle's mask leaves free (a ball's turn about the approach axis), held at the
+        handle's written pose while held: the object's symmetry, so no grasp is lost, and every grasp of it
+        is the same leaf (a free turn read from the projector's residue gave each grasp a leaf of its own,
+        which the two trees shared only to 1e-6, and a resting object then jumped by as much at a join)."""
         handle = self.handles[h]
         if all(handle.mask):
             return None
@@ -53,11 +57,7 @@ class ProjectorFactory:
         return self._once(
             ("grasp complement", g, h),
             lambda: RelativePose(
-                f"grasp complement {g}/{h}",
-                *self._frames(g, h),
-                self._shift(h, handle.offset),
-                free,
-                leaf=True,
+                f"grasp complement {g}/{h}", *self._frames(g, h), self._shift(h, handle.offset), free
             ),
         )
 

@@ -44,6 +44,10 @@ class CollisionChecker:
             self._managers[allowed] = manager
         return manager
 
+    def prepare(self, allowed: frozenset) -> None:
+        """Build the GeometryData and broadphase manager of `allowed` now rather than at its first check."""
+        self._manager(allowed)
+
     def free(self, q: np.ndarray, allowed: frozenset = frozenset()) -> bool:
         """No active pair collides at q (the broadphase skips far-apart pairs; it honours inactive pairs)."""
         self.checks += 1

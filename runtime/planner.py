@@ -61,6 +61,20 @@ class Planner:
             "join_progress": 0,
         }
         self.joiner = TreeJoiner(problem.graph, self.steer, self.trees, self.counters, self._grow_start)
+        self._prepare()
+
+    def _prepare(self) -> None:
+        """Build every edge's and state's constraint set and every broadphase before the search, as HPP's
+        graph initialize builds its solvers: solve() then times the search alone."""
+        graph = self.problem.graph
+        for edge in graph.edges:
+            for constraints in (edge.path_constraints, edge.target_constraints):
+                self.steer.constraint_set(constraints)
+            self.checker.prepare(edge.allowed_contacts)
+        for state in graph.states:
+            self.steer.constraint_set(state.leaf_constraints)
+            self.steer.constraint_set(state.constraints + state.leaf_constraints)
+            self.checker.prepare(state.allowed_contacts)
 
     # -- the loop ----------------------------------------------------------------------------------------
     def solve(self) -> PlanResult:

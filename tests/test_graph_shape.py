@@ -122,7 +122,7 @@ def test_second_handle_of_a_held_box_is_grasped_through_one_waypoint():
     assert grasp[0].target.name == "left.gripper grasps box1.top, right.gripper grasps box1.side"
 
 
-def test_a_handle_free_about_its_approach_keeps_that_rotation_along_the_approach():
+def test_a_handle_free_about_its_approach_is_held_at_its_pose_from_the_approach_on():
     scene, spec = scenes.arms_and_boxes(("ur5",), ("box",), ("top",))
     ball = (True, True, True, False, True, True)  # rotation about the approach axis (x) free, as HPP's ball
     spec = replace(spec, handles=tuple(replace(h, mask=ball) for h in spec.handles))
@@ -130,10 +130,10 @@ def test_a_handle_free_about_its_approach_keeps_that_rotation_along_the_approach
     (grasp,) = [t for t in graph.transitions["free"] if t.kind == "grasp"]
     pregrasp, approach, lift, hold = grasp.edges
     held = graph.by_name["ur5.gripper grasps box.top"]
-    complement = held.leaf_constraints[0]
-    assert complement.name == "grasp complement ur5.gripper/box.top"
-    assert complement in approach.path_constraints  # read where the pregrasp leaves it: one leaf per grasp
-    assert complement not in pregrasp.path_constraints and complement in lift.path_constraints
+    (complement,) = [c for c in held.constraints if c.name == "grasp complement ur5.gripper/box.top"]
+    assert not complement.leaf and not held.leaf_constraints  # held at the handle's pose: one leaf
+    assert complement in approach.path_constraints and complement in lift.path_constraints
+    assert complement not in pregrasp.path_constraints
 
 
 def test_door_grasp_goes_through_one_waypoint():

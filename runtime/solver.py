@@ -42,6 +42,9 @@ class ConstraintSet:
         done = {i for f in self.forms for i in f.indices}
         self.implicit = tuple(i for i in range(len(self.constraints)) if i not in done)
         self._moving = [f for f in self.forms if not f.constant]
+        # only constant outputs (objects at rest, locked joints) or nothing: projecting an interpolated
+        # configuration moves no coordinate, so a path's steps keep the interpolation's spacing
+        self.rigid = not self.implicit and not self._moving
         self._constant_q = np.array(
             sorted(i for f in self.forms if f.constant for i in range(f.q_slice.start, f.q_slice.stop)),
             dtype=int,
@@ -88,7 +91,7 @@ class ConstraintSet:
     def satisfied(self, q: np.ndarray, rhs: Sequence[np.ndarray], tolerance: float | None = None) -> bool:
         e, _ = self.error(q, rhs)
         tol = 10 * self.settings.tolerance if tolerance is None else tolerance
-        return e.size == 0 or float(np.max(np.abs(e))) <= tol
+        return e.size == 0 or float(np.abs(e).max()) <= tol
 
     # -- projection --------------------------------------------------------------------------------------
     def project(self, q0: np.ndarray, rhs: Sequence[np.ndarray]) -> np.ndarray | None:
@@ -102,12 +105,12 @@ class ConstraintSet:
             if q is None or not self.implicit:
                 return q
         e, _ = self._implicit_error(q, rhs)
-        if float(np.max(np.abs(e))) <= s.tolerance:
+        if float(np.abs(e).max()) <= s.tolerance:
             return q  # often so along a path that keeps an object still: no Jacobian needed
         e, jac = self._implicit_error(q, rhs, jacobians=True)
         norm = float(e @ e)
         for _ in range(s.max_iterations):
-            if float(np.max(np.abs(e))) <= s.tolerance:
+            if float(np.abs(e).max()) <= s.tolerance:
                 return q
             dq = self._step(jac, e)
             blocked = self._blocked(q, dq)
@@ -118,7 +121,7 @@ class ConstraintSet:
             q, e, jac, norm = self._line_search(q, dq, rhs, norm)
             if q is None:
                 return None
-        return q if float(np.max(np.abs(e))) <= s.tolerance else None
+        return q if float(np.abs(e).max()) <= s.tolerance else None
 
     def _apply(self, q: np.ndarray, rhs, forms) -> np.ndarray | None:
         """q with the outputs of `forms` written (forward kinematics before each round), None when an output
@@ -171,7 +174,7 @@ class ConstraintSet:
         jjt = jac @ jac.T
         jjt.flat[:: jjt.shape[0] + 1] += self.settings.damping
         dq = -jac.T @ np.linalg.solve(jjt, e)
-        big = float(np.max(np.abs(dq)))
+        big = float(np.abs(dq).max())
         return dq * (self.settings.max_step / big) if big > self.settings.max_step else dq
 
     def _blocked(self, q: np.ndarray, dq: np.ndarray) -> np.ndarray:

@@ -43,7 +43,7 @@ class Steering:
         return tuple(round(float(v), LEAF_DIGITS) + 0.0 for r in cs.rhs_from(q) for v in r)
 
     def max_motion(self, q0: np.ndarray, q1: np.ndarray) -> float:
-        return float(np.max(np.abs(pin.difference(self.model, q0, q1))))
+        return float(np.abs(pin.difference(self.model, q0, q1)).max())
 
     def path(self, q0: np.ndarray, q1: np.ndarray, edge: Edge, rhs=None) -> tuple[np.ndarray, bool]:
         """Configurations from q0 towards q1 on `edge` (rhs read at q0 unless given); stops before the first
@@ -52,6 +52,7 @@ class Steering:
         if rhs is None:
             rhs = cs.rhs_from(q0)
         steps = max(1, int(np.ceil(self.max_motion(q0, q1) / RESOLUTION)))
+        jumps = not cs.rigid  # a rigid set's steps are the interpolation's (< CONTINUITY): nothing to check
         out = [q0]
         for i in range(1, steps + 1):
             q = (
@@ -65,7 +66,9 @@ class Steering:
                     break
             elif i == steps and not cs.satisfied(q, rhs):
                 break
-            if self.max_motion(out[-1], q) > CONTINUITY or not self.checker.free(q, edge.allowed_contacts):
+            if (jumps and self.max_motion(out[-1], q) > CONTINUITY) or not self.checker.free(
+                q, edge.allowed_contacts
+            ):
                 break
             out.append(q)
         return np.array(out), len(out) == steps + 1

@@ -109,39 +109,28 @@ def sweep(args) -> int:
     from leafwise.compiler.compile import compile_task
 
     cfg = config(args)
-    compile_task(
-        str(cfg.spec), visuals=False
-    )  # a mistake in the spec is reported once, here, not in every run
+    compile_task(str(cfg.spec), visuals=False)  # a mistake in the spec is reported once, not in every run
     runs = RunsFile(cfg.out / "runs.csv")
-    tasks = cfg.tasks()
     _check_resumable(runs.read(), cfg)
-    progress = Progress(len(tasks), enabled=sys.stderr.isatty() and not args.quiet)
+    enabled = sys.stderr.isatty() and not args.quiet
     try:
-        execute(tasks, runs, backend(cfg), progress=progress)
+        rows = _run_missing(cfg.tasks(), runs, cfg, enabled)
+        cells, held = summarize(rows), {}
+        if cfg.adaptive and (best := best_point(cells)) is not None:
+            held_rows = _run_missing(held_out(cfg, best), runs, cfg, enabled)
+            rows, held = rows + held_rows, summarize(held_rows)
     except KeyboardInterrupt:
         print(f"\ninterrupted: the runs done are in {runs.path}; the same command resumes", file=sys.stderr)
         return 130
-    keys = {t.key for t in tasks}
-    rows = [r for r in runs.read() if row_key(r) in keys]
-    cells = summarize(rows)
-    held = {}
-    if cfg.adaptive and (best := best_point(cells)) is not None:
-        held_tasks = held_out(cfg, best)
-        try:
-            execute(
-                held_tasks, runs, backend(cfg), progress=Progress(len(held_tasks), enabled=progress.enabled)
-            )
-        except KeyboardInterrupt:
-            print(
-                f"\ninterrupted: the runs done are in {runs.path}; the same command resumes", file=sys.stderr
-            )
-            return 130
-        held_keys = {t.key for t in held_tasks}
-        held_rows = [r for r in runs.read() if row_key(r) in held_keys]
-        rows += held_rows
-        held = summarize(held_rows)
     write_outputs(cfg, cells, say=(lambda _: None) if args.quiet else print, held=held)
     return EXIT_RUN_ERRORS if any(r["error"] for r in rows) else EXIT_DONE
+
+
+def _run_missing(tasks, runs: RunsFile, cfg: SweepConfig, enabled: bool) -> list[dict]:
+    """Run what runs.csv lacks of `tasks`; their rows, read back."""
+    execute(tasks, runs, backend(cfg), progress=Progress(len(tasks), enabled=enabled))
+    keys = {t.key for t in tasks}
+    return [r for r in runs.read() if row_key(r) in keys]
 
 
 def best_point(cells: dict):

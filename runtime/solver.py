@@ -41,13 +41,14 @@ class ConstraintSet:
         self.forms = explicit_forms(self.model, self.constraints) if explicit else []
         done = {i for f in self.forms for i in f.indices}
         self.implicit = tuple(i for i in range(len(self.constraints)) if i not in done)
+        self._constant = [f for f in self.forms if f.constant]
+        self._constant_rhs = [i for f in self._constant for i in f.indices]  # what their outputs depend on
         self._moving = [f for f in self.forms if not f.constant]
         # only constant outputs (objects at rest, locked joints) or nothing: projecting an interpolated
         # configuration moves no coordinate, so a path's steps keep the interpolation's spacing
         self.rigid = not self.implicit and not self._moving
         self._constant_q = np.array(
-            sorted(i for f in self.forms if f.constant for i in range(f.q_slice.start, f.q_slice.stop)),
-            dtype=int,
+            sorted(i for f in self._constant for i in range(f.q_slice.start, f.q_slice.stop)), dtype=int
         )
         self._constant_key: bytes | None = None
         self._constant_out: np.ndarray | None = None
@@ -101,7 +102,7 @@ class ConstraintSet:
         if self.dim == 0:
             return q
         if self.forms:
-            q = self._apply(q, rhs, self.forms)
+            q = self._apply(q, rhs)
             if q is None or not self.implicit:
                 return q
         e, _ = self._implicit_error(q, rhs)
@@ -123,24 +124,22 @@ class ConstraintSet:
                 return None
         return q if float(np.abs(e).max()) <= s.tolerance else None
 
-    def _apply(self, q: np.ndarray, rhs, forms) -> np.ndarray | None:
-        """q with the outputs of `forms` written (forward kinematics before each round), None when an output
-        leaves its joint's bounds. The constant outputs depend on the rhs alone: kept from the last call
-        with the same rhs (every step of a path)."""
-        if forms is self.forms and self._constant_q.size:
-            key = b"".join(rhs[i].tobytes() for f in self.forms if f.constant for i in f.indices)
+    def _apply(self, q: np.ndarray, rhs) -> np.ndarray | None:
+        """q with every explicit output written, None when one leaves its joint's bounds. The constant
+        outputs depend on the rhs alone: kept from the last call with the same rhs (every step of a path)."""
+        if self._constant:
+            key = b"".join(rhs[i].tobytes() for i in self._constant_rhs)
             if key != self._constant_key:
                 self._constant_key = key
-                self._constant_out = self._write(q, rhs, [f for f in forms if f.constant])
-                if self._constant_out is not None:
-                    self._constant_out = q[self._constant_q].copy()
+                written = self._write(q, rhs, self._constant)
+                self._constant_out = None if written is None else q[self._constant_q].copy()
             if self._constant_out is None:
                 return None
             q[self._constant_q] = self._constant_out
-            forms = self._moving
-        return self._write(q, rhs, forms)
+        return self._write(q, rhs, self._moving)
 
     def _write(self, q: np.ndarray, rhs, forms) -> np.ndarray | None:
+        """q with the outputs of `forms` written (forward kinematics before each round of pose forms)."""
         current = None
         for f in forms:
             if f.kind == "pose" and f.round != current:
@@ -193,7 +192,7 @@ class ConstraintSet:
             trial = canonical(
                 np.clip(pin.integrate(self.model, q, alpha * dq), self.lower, self.upper), self.quaternions
             )
-            if self._moving and self._apply(trial, rhs, self._moving) is None:
+            if self._write(trial, rhs, self._moving) is None:
                 alpha *= 0.5
                 continue
             e, jac = self._implicit_error(trial, rhs, jacobians=True)

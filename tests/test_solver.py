@@ -19,7 +19,7 @@ import scenes
 from leafwise.compiler.projectors import ProjectorFactory
 from leafwise.runtime.constraints import Kinematics
 from leafwise.runtime.sampling import sample_configuration
-from leafwise.runtime.solver import ConstraintSet
+from leafwise.runtime.solver import ConstraintSet, SolverSettings
 
 SAMPLES = 200
 NEAR_SIGMA = 0.05  # [rad or m] perturbation of a manifold configuration
@@ -246,3 +246,25 @@ def test_placement_projection_never_turns_the_box_upside_down():
     assert not upside_down, (
         f"{len(upside_down)}/{len(results)} upside down, e.g. box at {upside_down[0][iq : iq + 7]}"
     )
+
+
+def test_a_projection_onto_an_unreachable_grasp_gives_up_once_the_error_stalls():
+    """The box rests 3 m beyond the arm's reach: Newton cannot converge. Stopping once the squared error
+    has fallen by less than 1 % over `stall` iterations ends each start at or before the iteration where
+    Newton without the rule ends, and saves a fifth of the iterations (at seed 2: 814 against 1010 over 40
+    starts; the rest creep down by ~1 % an iteration, the arm stretched out, to `max_iterations`)."""
+    p = problem("grasp at rest")
+    cs = p.constraints
+    patient = RecordingSet(cs.kin, cs.constraints, SolverSettings(stall=10**6), explicit=False)
+    rng = np.random.default_rng(2)
+    stalled, unbounded = [], []
+    for _ in range(40):
+        rhs = list(p.rhs(rng))
+        rhs[2] = np.array([3.0, 0.0, 0.0])  # the complement's (x, y, yaw) on the table's top
+        q0 = sample_configuration(p.scene.model, rng)
+        for s, out in ((cs, stalled), (patient, unbounded)):
+            q, errors = s.run(q0, tuple(rhs))
+            assert q is None
+            out.append(len(errors) - 1)
+    assert all(a <= b for a, b in zip(stalled, unbounded, strict=True)), (stalled, unbounded)
+    assert sum(stalled) <= 0.9 * sum(unbounded), (sum(stalled), sum(unbounded))

@@ -1,0 +1,36 @@
+"""The collision checker's broadphase answers as checking every active pair does."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from problems import ROOT
+
+from leafwise.compiler.compile import compile_task
+from leafwise.runtime.collision import CollisionChecker
+from leafwise.runtime.sampling import sample_configuration
+
+SPECS = ["ur5_pick_place.task", "pr2_drawer.task", "humanoid_door.task"]
+
+
+@pytest.mark.parametrize("spec", SPECS)
+def test_free_agrees_with_every_pair_checked(spec):
+    compiled = compile_task(str(ROOT / "specs" / spec), visuals=False)
+    problem = compiled.problem
+    checker = CollisionChecker(problem.scene)
+    rng = np.random.default_rng(3)
+    sets = {s.allowed_contacts for s in problem.graph.states} | {frozenset()}
+    free = checks = 0
+    for allowed in sorted(sets, key=sorted):
+        for _ in range(100):
+            # near the start, where many configurations are free, and anywhere, where most collide
+            q = sample_configuration(problem.scene.model, rng)
+            if rng.random() < 0.7:
+                q = pin.interpolate(problem.scene.model, problem.q_start, q, 0.15)
+            pairs = checker.colliding_pairs(q, allowed)
+            assert checker.free(q, allowed) == (not pairs), (allowed, pairs)
+            assert not set(pairs) & allowed
+            free += not pairs
+            checks += 1
+    assert 0 < free < checks  # both answers were exercised

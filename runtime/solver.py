@@ -75,6 +75,8 @@ class ConstraintSet:
         ]
         self._iq = np.array([j.idx_q for j in bounded], dtype=int)  # 1-dof joints with limits
         self._iv = np.array([j.idx_v for j in bounded], dtype=int)
+        self._at_lower = self.lower[self._iq] + 1e-9  # a coordinate at or below sits on its lower limit
+        self._at_upper = self.upper[self._iq] - 1e-9
 
     # -- right-hand sides --------------------------------------------------------------------------------
     def rhs_from(self, q: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -168,12 +170,20 @@ class ConstraintSet:
         if not self.forms:
             return self.error(q, rhs, jacobians)
         self.kin.update(q, jacobians)
-        cs = [(self.constraints[i], rhs[i]) for i in self.implicit]
-        if not jacobians:
-            return np.concatenate([c.error(c.value(self.kin), r) for c, r in cs]), None
-        pairs = [c.value_and_jacobian(self.kin) for c, _ in cs]
-        e = np.concatenate([c.error(v, r) for (c, r), (v, _) in zip(cs, pairs, strict=True)])
-        jac = np.vstack([j for _, j in pairs])
+        if len(self.implicit) == 1:  # the usual case (a grasp to reach): no lists to stack
+            i = self.implicit[0]
+            c = self.constraints[i]
+            if not jacobians:
+                return c.error(c.value(self.kin), rhs[i]), None
+            v, j = c.value_and_jacobian(self.kin)
+            e, jac = c.error(v, rhs[i]), np.array(j)  # a copy: the chain rule below writes into it
+        else:
+            cs = [(self.constraints[i], rhs[i]) for i in self.implicit]
+            if not jacobians:
+                return np.concatenate([c.error(c.value(self.kin), r) for c, r in cs]), None
+            pairs = [c.value_and_jacobian(self.kin) for c, _ in cs]
+            e = np.concatenate([c.error(v, r) for (c, r), (v, _) in zip(cs, pairs, strict=True)])
+            jac = np.vstack([j for _, j in pairs])
         for f in self._moving:
             jac += jac[:, f.v_slice] @ f.jacobian(self.kin, rhs)
         jac[:, self._outputs_v] = 0.0
@@ -192,17 +202,15 @@ class ConstraintSet:
         if not self._iq.size:
             return self._iv
         qj, dj = q[self._iq], dq[self._iv]
-        out = ((qj <= self.lower[self._iq] + 1e-9) & (dj < 0)) | (
-            (qj >= self.upper[self._iq] - 1e-9) & (dj > 0)
-        )
-        return self._iv[out]
+        return self._iv[((qj <= self._at_lower) & (dj < 0)) | ((qj >= self._at_upper) & (dj > 0))]
 
     def _line_search(self, q, dq, rhs, norm):
         alpha = 1.0
         for _ in range(4):
-            trial = canonical(
-                np.clip(pin.integrate(self.model, q, alpha * dq), self.lower, self.upper), self.quaternions
-            )
+            trial = pin.integrate(self.model, q, alpha * dq)
+            np.maximum(trial, self.lower, out=trial)  # np.clip's dispatch costs more than the two ufuncs
+            np.minimum(trial, self.upper, out=trial)
+            canonical(trial, self.quaternions)
             if self._write(trial, rhs, self._moving) is None:
                 alpha *= 0.5
                 continue

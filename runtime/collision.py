@@ -23,6 +23,7 @@ class CollisionChecker:
         self.data = self.model.createData()
         self._datas: dict[frozenset, pin.GeometryData] = {}
         self._managers: dict[frozenset, object] = {}  # pinocchio broadphase managers, one per GeometryData
+        self._ready: dict[frozenset, tuple] = {}  # (manager, GeometryData) per set: one look-up per check
         self._pair_index = {}
         for k, cp in enumerate(self.geom.collisionPairs):
             a = self.geom.geometryObjects[cp.first].name
@@ -57,8 +58,11 @@ class CollisionChecker:
     def free(self, q: np.ndarray, allowed: frozenset = frozenset()) -> bool:
         """No active pair collides at q (the broadphase skips far-apart pairs; it honours inactive pairs)."""
         self.checks += 1
-        manager = self._manager(allowed)
-        pin.updateGeometryPlacements(self.model, self.data, self.geom, self._datas[allowed], q)
+        pair = self._ready.get(allowed)
+        if pair is None:
+            pair = self._ready[allowed] = (self._manager(allowed), self._datas[allowed])
+        manager, gd = pair
+        pin.updateGeometryPlacements(self.model, self.data, self.geom, gd, q)
         manager.update(False)
         return not pin.computeCollisions(manager, True)
 

@@ -105,8 +105,11 @@ class ConstraintSet:
     # -- projection --------------------------------------------------------------------------------------
     def project(self, q0: np.ndarray, rhs: Sequence[np.ndarray]) -> np.ndarray | None:
         """A configuration near q0 satisfying the set, or None when Newton does not converge."""
+        return self.project_in_place(q0.copy(), rhs)
+
+    def project_in_place(self, q: np.ndarray, rhs: Sequence[np.ndarray]) -> np.ndarray | None:
+        """`project` for a q of the caller's own that may be overwritten (a path's interpolated step)."""
         s = self.settings
-        q = q0.copy()
         if self.dim == 0:
             return q
         if self.forms:

@@ -53,22 +53,26 @@ class Steering:
             rhs = cs.rhs_from(q0)
         steps = max(1, int(np.ceil(self.max_motion(q0, q1) / RESOLUTION)))
         jumps = not cs.rigid  # a rigid set's steps are the interpolation's (< CONTINUITY): nothing to check
+        project = cs.project_in_place if cs.dim else None
+        free, allowed, model, quaternions = (
+            self.checker.free,
+            edge.allowed_contacts,
+            self.model,
+            self.quaternions,
+        )
         out = [q0]
         for i in range(1, steps + 1):
-            q = (
-                q1
-                if i == steps
-                else canonical(pin.interpolate(self.model, q0, q1, i / steps), self.quaternions)
-            )
-            if i < steps and cs.dim:
-                q = cs.project(q, rhs)
-                if q is None:
+            if i < steps:
+                q = canonical(pin.interpolate(model, q0, q1, i / steps), quaternions)
+                if project is not None:
+                    q = project(q, rhs)
+                    if q is None:
+                        break
+            else:
+                q = q1
+                if not cs.satisfied(q, rhs):
                     break
-            elif i == steps and not cs.satisfied(q, rhs):
-                break
-            if (jumps and self.max_motion(out[-1], q) > CONTINUITY) or not self.checker.free(
-                q, edge.allowed_contacts
-            ):
+            if (jumps and self.max_motion(out[-1], q) > CONTINUITY) or not free(q, allowed):
                 break
             out.append(q)
         return np.array(out), len(out) == steps + 1

@@ -12,26 +12,54 @@ def _unit_quaternion(rng: np.random.Generator) -> np.ndarray:
     return v if v[3] >= 0 else -v
 
 
-def sample_configuration(model: pin.Model, rng: np.random.Generator) -> np.ndarray:
-    """One configuration, uniform within position limits; rotations uniform on SO(3) / SO(2)."""
-    q = np.empty(model.nq)
-    lo, hi = model.lowerPositionLimit, model.upperPositionLimit
+def _draws(model: pin.Model) -> tuple[tuple, ...]:
+    """How sample_configuration fills q for `model`: ("uniform", a, b) draws q[a:b] within the limits (runs of
+    neighbouring coordinates merged into one draw: numpy fills them in order, so the values are the same as
+    one draw per joint), ("quaternion", a) a unit quaternion at q[a:a+4], ("angle", a) (cos, sin) at q[a:a+2]."""
+    out: list[tuple] = []
+
+    def uniform(a: int, b: int) -> None:
+        if out and out[-1][0] == "uniform" and out[-1][2] == a:
+            out[-1] = ("uniform", out[-1][1], b)
+        else:
+            out.append(("uniform", a, b))
+
     for j in range(1, model.njoints):
         joint = model.joints[j]
         iq, nq = joint.idx_q, joint.nq
         kind = joint.shortname()
         if kind == "JointModelFreeFlyer":
-            q[iq : iq + 3] = rng.uniform(lo[iq : iq + 3], hi[iq : iq + 3])
-            q[iq + 3 : iq + 7] = _unit_quaternion(rng)
+            uniform(iq, iq + 3)
+            out.append(("quaternion", iq + 3))
         elif kind == "JointModelPlanar":
-            q[iq : iq + 2] = rng.uniform(lo[iq : iq + 2], hi[iq : iq + 2])
-            a = rng.uniform(-np.pi, np.pi)
-            q[iq + 2 : iq + 4] = (np.cos(a), np.sin(a))
+            uniform(iq, iq + 2)
+            out.append(("angle", iq + 2))
         elif nq == 2:  # continuous revolute: (cos, sin)
-            a = rng.uniform(-np.pi, np.pi)
-            q[iq : iq + 2] = (np.cos(a), np.sin(a))
+            out.append(("angle", iq))
         else:
-            q[iq : iq + nq] = rng.uniform(lo[iq : iq + nq], hi[iq : iq + nq])
+            uniform(iq, iq + nq)
+    return tuple(out)
+
+
+_DRAWS: dict[int, tuple[pin.Model, tuple]] = {}  # per model (kept alive so that its id stays its own)
+
+
+def sample_configuration(model: pin.Model, rng: np.random.Generator) -> np.ndarray:
+    """One configuration, uniform within position limits; rotations uniform on SO(3) / SO(2)."""
+    entry = _DRAWS.get(id(model))
+    if entry is None or entry[0] is not model:
+        entry = _DRAWS[id(model)] = (model, _draws(model))
+    q = np.empty(model.nq)
+    lo, hi = model.lowerPositionLimit, model.upperPositionLimit
+    for kind, a, *rest in entry[1]:
+        if kind == "uniform":
+            b = rest[0]
+            q[a:b] = rng.uniform(lo[a:b], hi[a:b])
+        elif kind == "quaternion":
+            q[a : a + 4] = _unit_quaternion(rng)
+        else:
+            angle = rng.uniform(-np.pi, np.pi)
+            q[a : a + 2] = (np.cos(angle), np.sin(angle))
     return q
 
 

@@ -41,6 +41,13 @@ def add_parser(sub) -> None:
         help="add a series in adaptive mode, the spec's probabilities as priors",
     )
     p.add_argument(
+        "--held-out",
+        type=int,
+        metavar="N",
+        help="with --adaptive: seeds for the held-out comparison of the best grid point and the adaptive "
+        "mode, seeds S+1..S+N after the grid's S (default: as many as --seeds)",
+    )
+    p.add_argument(
         "--out",
         metavar="DIR",
         help="where runs.csv, report.md and the plots go "
@@ -61,6 +68,11 @@ class SweepConfig:
     out: Path
     jobs: int
     cluster: str | None
+    held_out: int = 0  # seeds of the held-out comparison (--adaptive): seeds+1..seeds+held_out
+
+    @property
+    def held_out_seeds(self) -> range:
+        return range(self.seeds + 1, self.seeds + self.held_out + 1)
 
     def tasks(self):
         return grid(str(self.spec.resolve()), self.values, self.seeds, self.time_limit, self.adaptive)
@@ -86,9 +98,12 @@ def config(args) -> SweepConfig:
             None,
             "e.g. --cluster tcp://127.0.0.1:8786",
         )
+    held = args.seeds if args.held_out is None else args.held_out
+    if held < 1:
+        raise CompileError(f"--held-out must be at least 1, not {held}", None, "e.g. --held-out 100")
     out = Path(args.out) if args.out else Path.cwd() / f"{spec.stem}.sweep"
     return SweepConfig(
-        spec, _values(args.values), args.seeds, args.time_limit, args.adaptive, out, jobs, args.cluster
+        spec, _values(args.values), args.seeds, args.time_limit, args.adaptive, out, jobs, args.cluster, held
     )
 
 
@@ -140,9 +155,9 @@ def best_point(cells: dict):
 
 
 def held_out(cfg: SweepConfig, best) -> list[RunTask]:
-    """The best grid point and the adaptive mode again, on seeds N+1..2N that chose neither: the best of
-    49 noisy medians is biased low (it was picked because its seeds were lucky), fresh seeds are not."""
-    seeds = range(cfg.seeds + 1, 2 * cfg.seeds + 1)
+    """The best grid point and the adaptive mode again, on seeds after the grid's that chose neither: the
+    best of 49 noisy medians is biased low (it was picked because its seeds were lucky), fresh seeds are not."""
+    seeds = cfg.held_out_seeds
     spec = str(cfg.spec.resolve())
     a, b = float(best.p_h_nh), float(best.p_nh_h)
     return [RunTask(spec, p, q, s, cfg.time_limit) for s in seeds for p, q in ((a, b), (None, None))]
@@ -287,7 +302,7 @@ def _held_out_text(cfg: SweepConfig, held: dict) -> list[str]:
     best = fixed[0]
     return [
         "",
-        f"## Held-out seeds {cfg.seeds + 1}..{2 * cfg.seeds}",
+        f"## Held-out seeds {cfg.held_out_seeds.start}..{cfg.held_out_seeds.stop - 1}",
         "",
         "The best grid point was chosen on seeds 1..N, so its figures are the luckiest of many; here it and",
         "the adaptive mode run again on seeds that chose neither.",

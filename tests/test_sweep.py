@@ -133,6 +133,7 @@ def test_worker_killed_mid_run_is_retried_once_then_recorded(tmp_path, always):
         (["--seeds", "0"], "--seeds must be at least 1"),
         (["--time-limit", "-1"], "--time-limit must be positive"),
         (["--jobs", "0"], "--jobs must be at least 1"),
+        (["--held-out", "0"], "--held-out must be at least 1"),
         (["--cluster", "localhost"], "--cluster wants a scheduler address"),
         (["--seed", "3"], "unknown flag '--seed'"),
     ],
@@ -201,3 +202,12 @@ def test_adaptive_sweep_reruns_the_best_point_and_adaptive_on_held_out_seeds(tmp
     assert "## Held-out seeds 2..2" in report and "Adaptive on held-out seeds:" in report
     best = report.split("Best: P(H→NH) = ")[1].split(",")[0]
     assert any(p == best for p, _ in held if p != "adaptive")
+
+
+def test_held_out_sets_how_many_fresh_seeds_the_comparison_runs(tmp_path):
+    out = tmp_path / "held.sweep"
+    flags = ["--values", "0.5", "--seeds", "1", "--time-limit", "5", "--adaptive", "--held-out", "2"]
+    assert main(["sweep", str(PICK_PLACE), *flags, "--quiet", "--out", str(out), "--jobs", "1"]) == 0
+    held = sorted((r["p_h_nh"], int(r["seed"])) for r in rows_of(out) if int(r["seed"]) > 1)
+    assert held == [("0.5", 2), ("0.5", 3), ("adaptive", 2), ("adaptive", 3)]
+    assert "## Held-out seeds 2..3" in (out / "report.md").read_text()

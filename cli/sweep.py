@@ -130,14 +130,14 @@ def sweep(args) -> int:
     enabled = sys.stderr.isatty() and not args.quiet
     try:
         rows = _run_missing(cfg.tasks(), runs, cfg, enabled)
-        cells, held = summarize(rows), {}
+        cells, held, held_rows = summarize(rows), {}, []
         if cfg.adaptive and (best := best_point(cells)) is not None:
             held_rows = _run_missing(held_out(cfg, best), runs, cfg, enabled)
             rows, held = rows + held_rows, summarize(held_rows)
     except KeyboardInterrupt:
         print(f"\ninterrupted: the runs done are in {runs.path}; the same command resumes", file=sys.stderr)
         return 130
-    write_outputs(cfg, cells, say=(lambda _: None) if args.quiet else print, held=held)
+    write_outputs(cfg, cells, say=(lambda _: None) if args.quiet else print, held=held, held_rows=held_rows)
     return EXIT_RUN_ERRORS if any(r["error"] for r in rows) else EXIT_DONE
 
 
@@ -254,11 +254,13 @@ def _duration(seconds: float) -> str:
 
 
 # -- the report ----------------------------------------------------------------------------------------------
-def write_outputs(cfg: SweepConfig, cells: dict, say, held: dict | None = None) -> None:
+def write_outputs(
+    cfg: SweepConfig, cells: dict, say, held: dict | None = None, held_rows: list[dict] = ()
+) -> None:
     """DIR/report.md and the plots (when matplotlib is there); the report printed through `say`."""
     from leafwise.runtime.atomic import write_text_atomic
 
-    text = report_text(cfg, cells, held or {})
+    text = report_text(cfg, cells, held or {}, held_rows)
     write_text_atomic(cfg.out / "report.md", text)
     say(text.rstrip())
     try:
@@ -272,7 +274,7 @@ def write_outputs(cfg: SweepConfig, cells: dict, say, held: dict | None = None) 
     say("plots: " + ", ".join(str(p) for p in written))
 
 
-def report_text(cfg: SweepConfig, cells: dict, held: dict | None = None) -> str:
+def report_text(cfg: SweepConfig, cells: dict, held: dict | None = None, held_rows: list[dict] = ()) -> str:
     n = len(cfg.values)
     series = ", and an adaptive series (the spec's probabilities as priors)" if cfg.adaptive else ""
     lines = [
@@ -291,10 +293,11 @@ def report_text(cfg: SweepConfig, cells: dict, held: dict | None = None) -> str:
     keys = [(label(a), label(b)) for a in cfg.values for b in cfg.values]
     keys += [(ADAPTIVE, ADAPTIVE)] * cfg.adaptive
     lines += [_table_row(cells[k]) for k in keys if k in cells]
-    return "\n".join(lines + [""] + _verdict(cells) + _held_out_text(cfg, held or {})) + "\n"
+    held_text = _held_out_text(cfg, held or {}, held_rows)
+    return "\n".join(lines + [""] + _verdict(cells) + held_text) + "\n"
 
 
-def _held_out_text(cfg: SweepConfig, held: dict) -> list[str]:
+def _held_out_text(cfg: SweepConfig, held: dict, rows: list[dict] = ()) -> list[str]:
     adaptive = held.get((ADAPTIVE, ADAPTIVE))
     fixed = [c for k, c in held.items() if k != (ADAPTIVE, ADAPTIVE)]
     if adaptive is None or not fixed:
@@ -315,6 +318,41 @@ def _held_out_text(cfg: SweepConfig, held: dict) -> list[str]:
         "",
         f"Adaptive on held-out seeds: {adaptive.timeout_rate:.0%} timeouts, median {adaptive.median_time:.2f} s "
         f"{_versus(adaptive, best)}.",
+    ] + _paired_text(rows, (best.p_h_nh, best.p_nh_h))
+
+
+BOOTSTRAP = 4000  # resamples of the held-out seeds for the ratio's interval (a fixed seed: the same report)
+
+
+def _paired_text(rows: list[dict], best_key: tuple[str, str]) -> list[str]:
+    """Seed by seed (the same seeds ran both): how often adaptive was faster, and a 90 % bootstrap interval
+    of the ratio of median planning times (a run without a plan counts at its time limit)."""
+    import numpy as np
+
+    times: dict[tuple[str, str], dict[int, float]] = {}
+    for r in rows:
+        if not r["error"]:
+            times.setdefault(row_key(r)[:2], {})[int(r["seed"])] = float(r["planning_time_s"])
+    a, b = times.get((ADAPTIVE, ADAPTIVE), {}), times.get(best_key, {})
+    seeds = sorted(set(a) & set(b))
+    if len(seeds) < 2:
+        return []
+    ta, tb = np.array([a[s] for s in seeds]), np.array([b[s] for s in seeds])
+    picks = np.random.default_rng(0).integers(0, len(seeds), size=(BOOTSTRAP, len(seeds)))
+    ratios = np.median(ta[picks], axis=1) / np.maximum(np.median(tb[picks], axis=1), 1e-12)
+    low, high = np.percentile(ratios, [5, 95])
+    verdict = (
+        "adaptive is faster"
+        if high < 1
+        else "the best grid point is faster"
+        if low > 1
+        else "neither is faster beyond the noise of these seeds"
+    )
+    return [
+        "",
+        f"Seed by seed ({len(seeds)} seeds, planning time, a run without a plan at its time limit): adaptive "
+        f"faster on {int(np.sum(ta < tb))}, ratio of medians {np.median(ta) / np.median(tb):.2f}, 90 % "
+        f"bootstrap interval [{low:.2f}, {high:.2f}]: {verdict}.",
     ]
 
 

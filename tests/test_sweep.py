@@ -9,10 +9,11 @@ import os
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from leafwise.cli.main import main
-from leafwise.cli.sweep import execute
+from leafwise.cli.sweep import _paired_text, execute
 from leafwise.cli.sweep_backends import LocalBackend
 from leafwise.cli.sweep_grid import WORKER_DIED, RunsFile, RunTask, grid, run_task
 
@@ -210,4 +211,27 @@ def test_held_out_sets_how_many_fresh_seeds_the_comparison_runs(tmp_path):
     assert main(["sweep", str(PICK_PLACE), *flags, "--quiet", "--out", str(out), "--jobs", "1"]) == 0
     held = sorted((r["p_h_nh"], int(r["seed"])) for r in rows_of(out) if int(r["seed"]) > 1)
     assert held == [("0.5", 2), ("0.5", 3), ("adaptive", 2), ("adaptive", 3)]
-    assert "## Held-out seeds 2..3" in (out / "report.md").read_text()
+    report = (out / "report.md").read_text()
+    assert "## Held-out seeds 2..3" in report
+    assert "Seed by seed (2 seeds, planning time" in report and "90 % bootstrap interval [" in report
+
+
+def _timed_rows(p: str, times) -> list[dict]:
+    return [
+        {"p_h_nh": p, "p_nh_h": p, "seed": str(s), "planning_time_s": str(t), "error": ""}
+        for s, t in enumerate(times, start=2)
+    ]
+
+
+@pytest.mark.parametrize(
+    ("adaptive_scale", "verdict"),
+    [(0.5, "adaptive is faster"), (2.0, "the best grid point is faster"), (1.0, "neither is faster")],
+)
+def test_the_held_out_comparison_says_which_is_faster_only_beyond_the_noise(adaptive_scale, verdict):
+    times = np.random.default_rng(1).lognormal(0.0, 0.5, size=40)
+    noise = np.random.default_rng(2).lognormal(0.0, 0.5, size=40)
+    rows = _timed_rows("0.5", times) + _timed_rows(
+        "adaptive", adaptive_scale * times * (noise if adaptive_scale == 1.0 else 1.0)
+    )
+    text = " ".join(_paired_text(rows, ("0.5", "0.5")))
+    assert "Seed by seed (40 seeds" in text and verdict in text, text

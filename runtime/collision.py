@@ -22,8 +22,7 @@ class CollisionChecker:
         self.model, self.geom = scene.model, scene.collision
         self.data = self.model.createData()
         self._datas: dict[frozenset, pin.GeometryData] = {}
-        self._managers: dict[frozenset, object] = {}  # pinocchio broadphase managers, one per GeometryData
-        self._ready: dict[frozenset, tuple] = {}  # (manager, GeometryData) per set: one look-up per check
+        self._managers: dict[frozenset, tuple] = {}  # (broadphase manager, its GeometryData) per set
         self._pair_index = {}
         for k, cp in enumerate(self.geom.collisionPairs):
             a = self.geom.geometryObjects[cp.first].name
@@ -43,13 +42,12 @@ class CollisionChecker:
             self._datas[allowed] = gd
         return gd
 
-    def _manager(self, allowed: frozenset):
-        manager = self._managers.get(allowed)
-        if manager is None:
+    def _manager(self, allowed: frozenset) -> tuple:
+        entry = self._managers.get(allowed)
+        if entry is None:
             gd = self._geometry_data(allowed)
-            manager = self.broadphase(self.model, self.geom, gd)
-            self._managers[allowed] = manager
-        return manager
+            entry = self._managers[allowed] = (self.broadphase(self.model, self.geom, gd), gd)
+        return entry
 
     def prepare(self, allowed: frozenset) -> None:
         """Build the GeometryData and broadphase manager of `allowed` now rather than at its first check."""
@@ -58,10 +56,7 @@ class CollisionChecker:
     def free(self, q: np.ndarray, allowed: frozenset = frozenset()) -> bool:
         """No active pair collides at q (the broadphase skips far-apart pairs; it honours inactive pairs)."""
         self.checks += 1
-        pair = self._ready.get(allowed)
-        if pair is None:
-            pair = self._ready[allowed] = (self._manager(allowed), self._datas[allowed])
-        manager, gd = pair
+        manager, gd = self._manager(allowed)
         pin.updateGeometryPlacements(self.model, self.data, self.geom, gd, q)
         manager.update(False)
         return not pin.computeCollisions(manager, True)

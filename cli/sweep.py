@@ -6,6 +6,7 @@ import math
 import os
 import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -101,6 +102,12 @@ def config(args) -> SweepConfig:
     held = args.seeds if args.held_out is None else args.held_out
     if held < 1:
         raise CompileError(f"--held-out must be at least 1, not {held}", None, "e.g. --held-out 100")
+    if args.held_out is not None and not args.adaptive:
+        raise CompileError(
+            "--held-out compares the best grid point with the adaptive mode: it needs --adaptive",
+            None,
+            f"e.g. --adaptive --held-out {held}",
+        )
     out = Path(args.out) if args.out else Path.cwd() / f"{spec.stem}.sweep"
     return SweepConfig(
         spec, _values(args.values), args.seeds, args.time_limit, args.adaptive, out, jobs, args.cluster, held
@@ -255,7 +262,7 @@ def _duration(seconds: float) -> str:
 
 # -- the report ----------------------------------------------------------------------------------------------
 def write_outputs(
-    cfg: SweepConfig, cells: dict, say, held: dict | None = None, held_rows: list[dict] = ()
+    cfg: SweepConfig, cells: dict, say, held: dict | None = None, held_rows: Sequence[dict] = ()
 ) -> None:
     """DIR/report.md and the plots (when matplotlib is there); the report printed through `say`."""
     from leafwise.runtime.atomic import write_text_atomic
@@ -274,7 +281,9 @@ def write_outputs(
     say("plots: " + ", ".join(str(p) for p in written))
 
 
-def report_text(cfg: SweepConfig, cells: dict, held: dict | None = None, held_rows: list[dict] = ()) -> str:
+def report_text(
+    cfg: SweepConfig, cells: dict, held: dict | None = None, held_rows: Sequence[dict] = ()
+) -> str:
     n = len(cfg.values)
     series = ", and an adaptive series (the spec's probabilities as priors)" if cfg.adaptive else ""
     lines = [
@@ -297,7 +306,7 @@ def report_text(cfg: SweepConfig, cells: dict, held: dict | None = None, held_ro
     return "\n".join(lines + [""] + _verdict(cells) + held_text) + "\n"
 
 
-def _held_out_text(cfg: SweepConfig, held: dict, rows: list[dict] = ()) -> list[str]:
+def _held_out_text(cfg: SweepConfig, held: dict, rows: Sequence[dict] = ()) -> list[str]:
     adaptive = held.get((ADAPTIVE, ADAPTIVE))
     fixed = [c for k, c in held.items() if k != (ADAPTIVE, ADAPTIVE)]
     if adaptive is None or not fixed:
@@ -324,7 +333,7 @@ def _held_out_text(cfg: SweepConfig, held: dict, rows: list[dict] = ()) -> list[
 BOOTSTRAP = 4000  # resamples of the held-out seeds for the ratio's interval (a fixed seed: the same report)
 
 
-def _paired_text(rows: list[dict], best_key: tuple[str, str]) -> list[str]:
+def _paired_text(rows: Sequence[dict], best_key: tuple[str, str]) -> list[str]:
     """Seed by seed (the same seeds ran both): how often adaptive was faster, and a 90 % bootstrap interval
     of the ratio of median planning times (a run without a plan counts at its time limit)."""
     import numpy as np
@@ -332,7 +341,8 @@ def _paired_text(rows: list[dict], best_key: tuple[str, str]) -> list[str]:
     times: dict[tuple[str, str], dict[int, float]] = {}
     for r in rows:
         if not r["error"]:
-            times.setdefault(row_key(r)[:2], {})[int(r["seed"])] = float(r["planning_time_s"])
+            t = float(r["planning_time_s"]) if r["solved"] == "true" else float(r["time_limit_s"])
+            times.setdefault(row_key(r)[:2], {})[int(r["seed"])] = t
     a, b = times.get((ADAPTIVE, ADAPTIVE), {}), times.get(best_key, {})
     seeds = sorted(set(a) & set(b))
     if len(seeds) < 2:
@@ -351,7 +361,7 @@ def _paired_text(rows: list[dict], best_key: tuple[str, str]) -> list[str]:
     return [
         "",
         f"Seed by seed ({len(seeds)} seeds, planning time, a run without a plan at its time limit): adaptive "
-        f"faster on {int(np.sum(ta < tb))}, ratio of medians {np.median(ta) / np.median(tb):.2f}, 90 % "
+        f"faster on {int(np.sum(ta < tb))}, ratio of medians {np.median(ta) / max(np.median(tb), 1e-12):.2f}, 90 % "
         f"bootstrap interval [{low:.2f}, {high:.2f}]: {verdict}.",
     ]
 

@@ -12,9 +12,9 @@ class CollisionChecker:
     """`free(q, allowed)`: no active pair collides; `allowed` is a frozenset of geometry-name pairs."""
 
     # The broadphase: every pair's bounding boxes tested, then the narrow phase on the overlapping ones. With
-    # the 17 to 71 geometries of our scenes it is 1.3 to 2.5 times faster per check than the dynamic AABB
-    # tree, whose refit after every configuration costs more than the pairs it prunes (2026-12-15, random
-    # configurations of the seven benchmark problems and the humanoid door; same verdict on every one).
+    # the 17 to 71 geometries of the scenes measured it is 1.3 to 2.5 times faster per check than the dynamic
+    # AABB tree, whose refit after every configuration costs more than the pairs it prunes (2026-12-15, random
+    # configurations of the seven benchmark problems and the humanoid door; the same verdict on every one).
     broadphase = pin.BroadPhaseManager_NaiveCollisionManager
 
     def __init__(self, scene: Scene):

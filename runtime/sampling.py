@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 import pinocchio as pin
 
@@ -41,17 +43,17 @@ def _draws(model: pin.Model) -> tuple[tuple, ...]:
     return tuple(out)
 
 
-_DRAWS: dict[int, tuple[pin.Model, tuple]] = {}  # per model (kept alive so that its id stays its own)
+_DRAWS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # pin.Model -> its draws, while it lives
 
 
 def sample_configuration(model: pin.Model, rng: np.random.Generator) -> np.ndarray:
     """One configuration, uniform within position limits; rotations uniform on SO(3) / SO(2)."""
-    entry = _DRAWS.get(id(model))
-    if entry is None or entry[0] is not model:
-        entry = _DRAWS[id(model)] = (model, _draws(model))
+    draws = _DRAWS.get(model)
+    if draws is None:
+        draws = _DRAWS[model] = _draws(model)
     q = np.empty(model.nq)
     lo, hi = model.lowerPositionLimit, model.upperPositionLimit
-    for kind, a, *rest in entry[1]:
+    for kind, a, *rest in draws:
         if kind == "uniform":
             b = rest[0]
             q[a:b] = rng.uniform(lo[a:b], hi[a:b])

@@ -21,11 +21,16 @@ class SolverSettings:
     damping: float = 1e-6
     max_step: float = 0.5  # [rad or m] largest tangent step per iteration (infinity norm)
     # give up when the squared error fell by less than 1 % over the last `stall` iterations: Newton is stuck
-    # on a joint limit or in a local minimum (HPP's solvers stop when the error stops decreasing too); on the
-    # UR5 box and the door this saves 35-50 % of the iterations spent in failing projections and stops 0.2 %
-    # of the converging ones (measured on seeds 1-20 and 1-5, 2026-12-15)
+    # on a joint limit or in a local minimum (HPP's solvers stop when the error stops decreasing too). In the
+    # planner on the UR5 box and the door (explicit forms, starts from q_near's objects) this saves 35-50 %
+    # of the iterations spent in failing projections and stops 0.2 % of the converging ones (seeds 1-20 and
+    # 1-5, 2026-12-15); Newton alone from uniform starts loses more (tests/test_solver.py: 43 -> 39 of 200)
     stall: int = 3
     stall_ratio: float = 0.99
+
+    def __post_init__(self):
+        if self.stall < 1:
+            raise ValueError(f"stall must be at least 1 iteration, not {self.stall}")
 
 
 class ConstraintSet:
@@ -197,8 +202,12 @@ class ConstraintSet:
         """Damped Gauss-Newton step (nv,), scaled down to at most `max_step` on every coordinate."""
         jjt = jac @ jac.T
         jjt.flat[:: jjt.shape[0] + 1] += self.settings.damping  # damped: symmetric positive definite
-        # Eigen's Cholesky: 1.5 µs against np.linalg.solve's 7 µs (its wrappers); a 1-row system comes back 2-D
-        dq = -jac.T @ eigenpy.LLT(jjt).solve(e).reshape(-1)
+        # Eigen's Cholesky: 1.5 µs against np.linalg.solve's 7 µs (its wrappers); a 1-row system comes back 2-D.
+        # It reports rather than raises a matrix it cannot factor (not positive definite: NaN in the Jacobian)
+        llt = eigenpy.LLT(jjt)
+        if llt.info() != eigenpy.ComputationInfo.Success:
+            raise np.linalg.LinAlgError("the damped normal equations are not positive definite")
+        dq = -jac.T @ llt.solve(e).reshape(-1)
         big = float(np.abs(dq).max())
         return dq * (self.settings.max_step / big) if big > self.settings.max_step else dq
 

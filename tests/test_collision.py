@@ -30,7 +30,7 @@ def test_free_agrees_with_every_pair_checked(spec):
                 q = pin.interpolate(problem.scene.model, problem.q_start, q, 0.15)
             pairs = checker.colliding_pairs(q, allowed)
             assert checker.free(q, allowed) == (not pairs), (allowed, pairs)
-            assert not set(pairs) & allowed
+            assert not [(x, y) for x, y in pairs if (x, y) in allowed or (y, x) in allowed]
             free += not pairs
             checks += 1
     assert 0 < free < checks  # both answers were exercised

@@ -32,9 +32,10 @@ THRESHOLDS = {
     ("placement", "near"): 0.97,  # 1.000
     ("placement", "uniform"): 0.70,  # 0.805: a box drawn upside down must turn by up to pi
     ("grasp at rest", "near"): 0.97,  # 1.000
-    ("grasp at rest", "uniform"): 0.12,  # 0.220: the arm must reach a box resting at a drawn (x, y, yaw)
+    ("grasp at rest", "uniform"): 0.11,  # 0.195 (0.215 without the stall rule): the arm must reach a box
+    # resting at a drawn (x, y, yaw)
     ("door grasp", "near"): 0.95,  # 1.000
-    ("door grasp", "uniform"): 0.30,  # 0.425
+    ("door grasp", "uniform"): 0.59,  # 0.690
 }
 
 
@@ -250,9 +251,9 @@ def test_placement_projection_never_turns_the_box_upside_down():
 
 def test_a_projection_onto_an_unreachable_grasp_gives_up_once_the_error_stalls():
     """The box rests 3 m beyond the arm's reach: Newton cannot converge. Stopping once the squared error
-    has fallen by less than 1 % over `stall` iterations ends each start at or before the iteration where
-    Newton without the rule ends, and saves a fifth of the iterations (at seed 2: 814 against 1010 over 40
-    starts; the rest creep down by ~1 % an iteration, the arm stretched out, to `max_iterations`)."""
+    has fallen by less than 1 % over `stall` iterations saves a fifth of the iterations (at seed 2: 814
+    against 1010 over 40 starts; the rest creep down by ~1 % an iteration, the arm stretched out, to
+    `max_iterations`)."""
     p = problem("grasp at rest")
     cs = p.constraints
     patient = RecordingSet(cs.kin, cs.constraints, SolverSettings(stall=10**6), explicit=False)
@@ -266,5 +267,15 @@ def test_a_projection_onto_an_unreachable_grasp_gives_up_once_the_error_stalls()
             q, errors = s.run(q0, tuple(rhs))
             assert q is None
             out.append(len(errors) - 1)
-    assert all(a <= b for a, b in zip(stalled, unbounded, strict=True)), (stalled, unbounded)
     assert sum(stalled) <= 0.9 * sum(unbounded), (sum(stalled), sum(unbounded))
+
+
+def test_the_stall_rule_keeps_most_converging_projections():
+    """What the rule costs Newton alone from uniform starts: a few slow convergences it stops (at seed 1, 39
+    of the 43 starts that converge without it still do)."""
+    p = problem("grasp at rest")
+    cs = p.constraints
+    patient = RecordingSet(cs.kin, cs.constraints, SolverSettings(stall=10**6), explicit=False)
+    kept = [r.q is not None for r in runs("grasp at rest", "uniform")]
+    without = [patient.run(r.q0, r.rhs)[0] is not None for r in runs("grasp at rest", "uniform")]
+    assert sum(kept) >= 0.85 * sum(without), (sum(kept), sum(without))

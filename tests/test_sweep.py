@@ -135,6 +135,7 @@ def test_worker_killed_mid_run_is_retried_once_then_recorded(tmp_path, always):
         (["--time-limit", "-1"], "--time-limit must be positive"),
         (["--jobs", "0"], "--jobs must be at least 1"),
         (["--held-out", "0"], "--held-out must be at least 1"),
+        (["--held-out", "5"], "it needs --adaptive"),
         (["--cluster", "localhost"], "--cluster wants a scheduler address"),
         (["--seed", "3"], "unknown flag '--seed'"),
     ],
@@ -218,7 +219,7 @@ def test_held_out_sets_how_many_fresh_seeds_the_comparison_runs(tmp_path):
 
 def _timed_rows(p: str, times) -> list[dict]:
     return [
-        {"p_h_nh": p, "p_nh_h": p, "seed": str(s), "planning_time_s": str(t), "error": ""}
+        {"p_h_nh": p, "p_nh_h": p, "seed": str(s), "planning_time_s": str(t), "solved": "true", "error": ""}
         for s, t in enumerate(times, start=2)
     ]
 

@@ -137,14 +137,14 @@ def sweep(args) -> int:
     enabled = sys.stderr.isatty() and not args.quiet
     try:
         rows = _run_missing(cfg.tasks(), runs, cfg, enabled)
-        cells, held, held_rows = summarize(rows), {}, []
+        cells, held_rows = summarize(rows), []
         if cfg.adaptive and (best := best_point(cells)) is not None:
             held_rows = _run_missing(held_out(cfg, best), runs, cfg, enabled)
-            rows, held = rows + held_rows, summarize(held_rows)
+            rows = rows + held_rows
     except KeyboardInterrupt:
         print(f"\ninterrupted: the runs done are in {runs.path}; the same command resumes", file=sys.stderr)
         return 130
-    write_outputs(cfg, cells, say=(lambda _: None) if args.quiet else print, held=held, held_rows=held_rows)
+    write_outputs(cfg, cells, say=(lambda _: None) if args.quiet else print, held_rows=held_rows)
     return EXIT_RUN_ERRORS if any(r["error"] for r in rows) else EXIT_DONE
 
 
@@ -164,10 +164,10 @@ def best_point(cells: dict):
 def held_out(cfg: SweepConfig, best) -> list[RunTask]:
     """The best grid point and the adaptive mode again, on seeds after the grid's that chose neither: the
     best of 49 noisy medians is biased low (it was picked because its seeds were lucky), fresh seeds are not."""
-    seeds = cfg.held_out_seeds
     spec = str(cfg.spec.resolve())
     a, b = float(best.p_h_nh), float(best.p_nh_h)
-    return [RunTask(spec, p, q, s, cfg.time_limit) for s in seeds for p, q in ((a, b), (None, None))]
+    pairs = ((a, b), (None, None))
+    return [RunTask(spec, p, q, s, cfg.time_limit) for s in cfg.held_out_seeds for p, q in pairs]
 
 
 def backend(cfg: SweepConfig):
@@ -261,13 +261,11 @@ def _duration(seconds: float) -> str:
 
 
 # -- the report ----------------------------------------------------------------------------------------------
-def write_outputs(
-    cfg: SweepConfig, cells: dict, say, held: dict | None = None, held_rows: Sequence[dict] = ()
-) -> None:
+def write_outputs(cfg: SweepConfig, cells: dict, say, held_rows: Sequence[dict] = ()) -> None:
     """DIR/report.md and the plots (when matplotlib is there); the report printed through `say`."""
     from leafwise.runtime.atomic import write_text_atomic
 
-    text = report_text(cfg, cells, held or {}, held_rows)
+    text = report_text(cfg, cells, held_rows)
     write_text_atomic(cfg.out / "report.md", text)
     say(text.rstrip())
     try:
@@ -281,9 +279,8 @@ def write_outputs(
     say("plots: " + ", ".join(str(p) for p in written))
 
 
-def report_text(
-    cfg: SweepConfig, cells: dict, held: dict | None = None, held_rows: Sequence[dict] = ()
-) -> str:
+def report_text(cfg: SweepConfig, cells: dict, held_rows: Sequence[dict] = ()) -> str:
+    """report.md: the grid's table and verdict, then the held-out comparison when `held_rows` has one."""
     n = len(cfg.values)
     series = ", and an adaptive series (the spec's probabilities as priors)" if cfg.adaptive else ""
     lines = [
@@ -302,11 +299,11 @@ def report_text(
     keys = [(label(a), label(b)) for a in cfg.values for b in cfg.values]
     keys += [(ADAPTIVE, ADAPTIVE)] * cfg.adaptive
     lines += [_table_row(cells[k]) for k in keys if k in cells]
-    held_text = _held_out_text(cfg, held or {}, held_rows)
-    return "\n".join(lines + [""] + _verdict(cells) + held_text) + "\n"
+    return "\n".join(lines + [""] + _verdict(cells) + _held_out_text(cfg, held_rows)) + "\n"
 
 
-def _held_out_text(cfg: SweepConfig, held: dict, rows: Sequence[dict] = ()) -> list[str]:
+def _held_out_text(cfg: SweepConfig, rows: Sequence[dict]) -> list[str]:
+    held = summarize(list(rows))
     adaptive = held.get((ADAPTIVE, ADAPTIVE))
     fixed = [c for k, c in held.items() if k != (ADAPTIVE, ADAPTIVE)]
     if adaptive is None or not fixed:

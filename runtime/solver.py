@@ -125,12 +125,10 @@ class ConstraintSet:
         e, _ = self._implicit_error(q, rhs)
         if float(np.abs(e).max()) <= s.tolerance:
             return q  # often so along a path that keeps an object still: no Jacobian needed
-        e, jac = self._implicit_error(q, rhs, jacobians=True)
+        e, jac = self._implicit_error(q, rhs, jacobians=True)  # q is not on the set: checked just above
         norm = float(e @ e)
         norms = [norm]
         for k in range(s.max_iterations):
-            if float(np.abs(e).max()) <= s.tolerance:
-                return q
             dq = self._step(jac, e)
             blocked = self._blocked(q, dq)
             if blocked.size:  # active set: joints at a limit pushing outwards leave the Newton system
@@ -140,11 +138,12 @@ class ConstraintSet:
             q, e, jac, norm = self._line_search(q, dq, rhs, norm)
             if q is None:
                 return None
+            if float(np.abs(e).max()) <= s.tolerance:
+                return q
             norms.append(norm)
-            stalled = k + 1 >= s.stall and norm > s.stall_ratio * norms[-1 - s.stall]
-            if stalled and float(np.abs(e).max()) > s.tolerance:
-                return None
-        return q if float(np.abs(e).max()) <= s.tolerance else None
+            if k + 1 >= s.stall and norm > s.stall_ratio * norms[-1 - s.stall]:
+                return None  # stalled
+        return None
 
     def _apply(self, q: np.ndarray, rhs) -> np.ndarray | None:
         """q with every explicit output written, None when one leaves its joint's bounds. The constant

@@ -54,16 +54,11 @@ class Steering:
         steps = max(1, int(np.ceil(self.max_motion(q0, q1) / RESOLUTION)))
         jumps = not cs.rigid  # a rigid set's steps are the interpolation's (< CONTINUITY): nothing to check
         project = cs.project_in_place if cs.dim else None
-        free, allowed, model, quaternions = (
-            self.checker.free,
-            edge.allowed_contacts,
-            self.model,
-            self.quaternions,
-        )
+        free, allowed = self.checker.free, edge.allowed_contacts
         out = [q0]
         for i in range(1, steps + 1):
             if i < steps:
-                q = canonical(pin.interpolate(model, q0, q1, i / steps), quaternions)
+                q = canonical(pin.interpolate(self.model, q0, q1, i / steps), self.quaternions)
                 if project is not None:
                     q = project(q, rhs)
                     if q is None:

@@ -1,9 +1,17 @@
 """Adaptive transition probabilities (the thesis' §8.2 future work): learn, per state, which transitions pay off.
 
-Each transition out of a state keeps how often it was tried and the reward its extensions earned: reaching the
-transition's target counts 1/sqrt(1 + n), n the nodes the tree already has in the leaf reached, so opening a
-new leaf pays most and piling nodes into a crowded one little. Its probability is the compiled one times a
-Laplace-smoothed reward rate, mixed with a floor so that no transition is ever starved."""
+The compiled probabilities say how a tree's growth out of a state should divide among the kinds of transitions
+(transit against grasps, transfer against releases). A kind whose extensions rarely reach their target (a grasp
+drawn from a random arm: one in ten to thirty) would get a far smaller share of the growth than the spec asks,
+so each kind is drawn in proportion to its prior divided by its success rate: its *successes*, not its
+attempts, then follow the prior. That is the allocation that minimises the iterations until every kind has had
+its share of successes (with draws of kind k succeeding at rate r_k, N draws give N·p_k·r_k successes; the
+slowest kind sets N unless p_k ∝ prior_k / r_k).
+
+Within a kind the share goes to the transitions whose extensions achieve most: the prior times a reward rate,
+reaching the target earning 1/sqrt(1 + n), n the nodes the tree already has in the leaf reached (a new leaf pays
+most). A gripper that cannot reach a handle is so starved instead of fed. Every rate is Laplace-smoothed, and a
+floor keeps every transition drawn now and then."""
 
 from __future__ import annotations
 
@@ -17,13 +25,24 @@ FLOOR = 0.05  # [0, 1] share of the probability spread uniformly over a state's 
 class AdaptiveProbabilities:
     def __init__(self, graph: ConstraintGraph):
         self.graph = graph
-        self.attempts = {s: np.zeros(len(ts)) for s, ts in graph.transitions.items()}
-        self.rewards = {s: np.zeros(len(ts)) for s, ts in graph.transitions.items()}
+        ts = graph.transitions
+        self.prior = {s: np.array([t.probability for t in tr]) for s, tr in ts.items()}
+        self.attempts = {s: np.zeros(len(tr)) for s, tr in ts.items()}
+        self.successes = {s: np.zeros(len(tr)) for s, tr in ts.items()}
+        self.rewards = {s: np.zeros(len(tr)) for s, tr in ts.items()}
+        self.kinds = {  # per state: the transitions' indices by kind, in order of first appearance
+            s: [np.array([i for i, t in enumerate(tr) if t.kind == k]) for k in dict.fromkeys(t.kind for t in tr)]
+            for s, tr in ts.items()
+        }
 
     def probabilities(self, state: str) -> np.ndarray:
-        prior = np.array([t.probability for t in self.graph.transitions[state]])
-        rate = (self.rewards[state] + 1.0) / (self.attempts[state] + 2.0)
-        p = prior * rate
+        prior, attempts = self.prior[state], self.attempts[state]
+        successes, rewards = self.successes[state], self.rewards[state]
+        p = np.zeros(len(prior))
+        for idx in self.kinds[state]:
+            within = prior[idx] * (rewards[idx] + 1.0) / (attempts[idx] + 2.0)
+            success_rate = (successes[idx].sum() + 1.0) / (attempts[idx].sum() + 2.0)
+            p[idx] = prior[idx].sum() / success_rate * within / within.sum() if within.sum() > 0 else 0.0
         p = p / p.sum() if p.sum() > 0 else np.full(len(p), 1.0 / len(p))
         return (1.0 - FLOOR) * p + FLOOR / len(p)
 
@@ -31,6 +50,7 @@ class AdaptiveProbabilities:
         """One extension along transition `index` out of `state`; `crowd`: nodes already in the leaf reached."""
         self.attempts[state][index] += 1.0
         if reached:
+            self.successes[state][index] += 1.0
             self.rewards[state][index] += 1.0 / np.sqrt(1.0 + crowd)
 
     def snapshot(self) -> dict[str, dict[str, float]]:

@@ -41,8 +41,10 @@ class AdaptiveProbabilities:
         p = np.zeros(len(prior))
         for idx in self.kinds[state]:
             within = prior[idx] * (rewards[idx] + 1.0) / (attempts[idx] + 2.0)
+            if within.sum() == 0.0:  # a kind the spec gives no weight
+                continue
             success_rate = (successes[idx].sum() + 1.0) / (attempts[idx].sum() + 2.0)
-            p[idx] = prior[idx].sum() / success_rate * within / within.sum() if within.sum() > 0 else 0.0
+            p[idx] = prior[idx].sum() / success_rate * within / within.sum()
         p = p / p.sum() if p.sum() > 0 else np.full(len(p), 1.0 / len(p))
         return (1.0 - FLOOR) * p + FLOOR / len(p)
 

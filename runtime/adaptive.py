@@ -15,6 +15,8 @@ floor keeps every transition drawn now and then."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .graph import ConstraintGraph
@@ -23,37 +25,45 @@ FLOOR = 0.05  # [0, 1] share of the probability spread uniformly over a state's 
 
 
 class AdaptiveProbabilities:
+    """Per state, lists of floats indexed like the state's transitions (a handful: plain Python is several
+    times faster than numpy here, and the planner asks once per state per iteration)."""
+
     def __init__(self, graph: ConstraintGraph):
         self.graph = graph
         ts = graph.transitions
-        self.prior = {s: np.array([t.probability for t in tr]) for s, tr in ts.items()}
-        self.attempts = {s: np.zeros(len(tr)) for s, tr in ts.items()}
-        self.successes = {s: np.zeros(len(tr)) for s, tr in ts.items()}
-        self.rewards = {s: np.zeros(len(tr)) for s, tr in ts.items()}
+        self.prior = {s: [t.probability for t in tr] for s, tr in ts.items()}
+        self.attempts = {s: [0.0] * len(tr) for s, tr in ts.items()}
+        self.successes = {s: [0.0] * len(tr) for s, tr in ts.items()}
+        self.rewards = {s: [0.0] * len(tr) for s, tr in ts.items()}
         self.kinds = {  # per state: the transitions' indices by kind, in order of first appearance
-            s: [np.array([i for i, t in enumerate(tr) if t.kind == k]) for k in dict.fromkeys(t.kind for t in tr)]
+            s: [tuple(i for i, t in enumerate(tr) if t.kind == k) for k in dict.fromkeys(t.kind for t in tr)]
             for s, tr in ts.items()
         }
 
     def probabilities(self, state: str) -> np.ndarray:
         prior, attempts = self.prior[state], self.attempts[state]
         successes, rewards = self.successes[state], self.rewards[state]
-        p = np.zeros(len(prior))
+        p = [0.0] * len(prior)
         for idx in self.kinds[state]:
-            within = prior[idx] * (rewards[idx] + 1.0) / (attempts[idx] + 2.0)
-            if within.sum() == 0.0:  # a kind the spec gives no weight
+            within = [prior[i] * (rewards[i] + 1.0) / (attempts[i] + 2.0) for i in idx]
+            total = sum(within)
+            if total == 0.0:  # a kind the spec gives no weight
                 continue
-            success_rate = (successes[idx].sum() + 1.0) / (attempts[idx].sum() + 2.0)
-            p[idx] = prior[idx].sum() / success_rate * within / within.sum()
-        p = p / p.sum() if p.sum() > 0 else np.full(len(p), 1.0 / len(p))
-        return (1.0 - FLOOR) * p + FLOOR / len(p)
+            success_rate = (sum(successes[i] for i in idx) + 1.0) / (sum(attempts[i] for i in idx) + 2.0)
+            scale = sum(prior[i] for i in idx) / success_rate / total
+            for i, w in zip(idx, within, strict=True):
+                p[i] = w * scale
+        total, n = sum(p), len(p)
+        if total > 0.0:
+            return np.array([(1.0 - FLOOR) * x / total + FLOOR / n for x in p])
+        return np.full(n, 1.0 / n)
 
     def record(self, state: str, index: int, reached: bool, crowd: int) -> None:
         """One extension along transition `index` out of `state`; `crowd`: nodes already in the leaf reached."""
         self.attempts[state][index] += 1.0
         if reached:
             self.successes[state][index] += 1.0
-            self.rewards[state][index] += 1.0 / np.sqrt(1.0 + crowd)
+            self.rewards[state][index] += 1.0 / math.sqrt(1.0 + crowd)
 
     def snapshot(self) -> dict[str, dict[str, float]]:
         """The current probabilities by state and transition name (for the plan file's stats)."""

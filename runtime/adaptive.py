@@ -1,17 +1,4 @@
-"""Adaptive transition probabilities (the thesis' §8.2 future work): learn, per state, which transitions pay off.
-
-The compiled probabilities say how a tree's growth out of a state should divide among the kinds of transitions
-(transit against grasps, transfer against releases). A kind whose extensions rarely reach their target (a grasp
-drawn from a random arm: one in ten to thirty) would get a far smaller share of the growth than the spec asks,
-so each kind is drawn in proportion to its prior divided by its success rate: its *successes*, not its
-attempts, then follow the prior. That is the allocation that minimises the iterations until every kind has had
-its share of successes (with draws of kind k succeeding at rate r_k, N draws give N·p_k·r_k successes; the
-slowest kind sets N unless p_k ∝ prior_k / r_k).
-
-Within a kind the share goes to the transitions whose extensions achieve most: the prior times a reward rate,
-reaching the target earning 1/sqrt(1 + n), n the nodes the tree already has in the leaf reached (a new leaf pays
-most). A gripper that cannot reach a handle is so starved instead of fed. Every rate is Laplace-smoothed, and a
-floor keeps every transition drawn now and then."""
+"""Adaptive transition probabilities (the thesis' §8.2 future work): learn, per state, which transitions pay off."""
 
 from __future__ import annotations
 
@@ -22,11 +9,28 @@ import numpy as np
 from .graph import ConstraintGraph
 
 FLOOR = 0.05  # [0, 1] share of the probability spread uniformly over a state's transitions
+KIND_MAX = 0.9  # [0, 1] most of a state's draws (before the floor) one kind of transition may take
 
 
 class AdaptiveProbabilities:
-    """Per state, lists of floats indexed like the state's transitions (a handful: plain Python is several
-    times faster than numpy here, and the planner asks once per state per iteration)."""
+    """The compiled probabilities say how a tree's growth out of a state should divide among the kinds of
+    transitions (transit against grasps, transfer against releases). A kind whose extensions rarely reach
+    their target (a grasp from a random arm: one in 5-25 on the thesis' problems) would get a far smaller
+    share of the growth than the spec asks, so each kind is drawn in proportion to its prior divided by its
+    success rate: its *successes*, not its attempts, then follow the prior. That is the allocation that needs
+    the fewest draws until every kind has had its share of successes (N draws give N·p_k·r_k successes of kind
+    k; the slowest kind sets N unless p_k ∝ prior_k / r_k).
+
+    A kind that never succeeds (no hand reaches) cannot be told from a rare one in its first tens of attempts,
+    and would take nearly every draw of its state; no kind takes more than KIND_MAX of them while another
+    kind is there (the thesis' problems learn 0.85-0.9 for their grasps; the best fixed setting of the grid
+    draws 0.875). Within a kind the share goes to the transitions whose extensions achieve most: the prior
+    times a reward rate, reaching the target earning 1/sqrt(1 + n), n the nodes the tree already has in the
+    leaf reached (a new leaf pays most), so a hand that never reaches is starved while another hand does.
+    Rates are Laplace-smoothed; FLOOR is spread over the transitions (each one at least FLOOR / n).
+
+    The counts are lists of floats indexed like the state's transitions: with a handful of them plain Python is
+    several times faster than numpy, and the planner asks once per state per iteration."""
 
     def __init__(self, graph: ConstraintGraph):
         self.graph = graph
@@ -54,9 +58,20 @@ class AdaptiveProbabilities:
             for i, w in zip(idx, within, strict=True):
                 p[i] = w * scale
         total, n = sum(p), len(p)
-        if total > 0.0:
-            return np.array([(1.0 - FLOOR) * x / total + FLOOR / n for x in p])
-        return np.full(n, 1.0 / n)
+        if total == 0.0:
+            return np.full(n, 1.0 / n)
+        for idx in self.kinds[state]:
+            share = sum(p[i] for i in idx)
+            others = total - share
+            if share > KIND_MAX * total and others > 0.0:  # the others get the rest, in their proportions
+                own, rest = KIND_MAX / share, (1.0 - KIND_MAX) / others
+                p = [x * rest for x in p]
+                for i in idx:
+                    p[i] *= own / rest
+                break  # at most one kind is above KIND_MAX > 0.5
+        else:
+            p = [x / total for x in p]
+        return np.array([(1.0 - FLOOR) * x + FLOOR / n for x in p])
 
     def record(self, state: str, index: int, reached: bool, crowd: int) -> None:
         """One extension along transition `index` out of `state`; `crowd`: nodes already in the leaf reached."""

@@ -10,6 +10,7 @@ from .graph import ConstraintGraph
 
 FLOOR = 0.05  # [0, 1] share of the probability spread uniformly over a state's transitions
 KIND_MAX = 0.9  # [0, 1] most of a state's draws (before the floor) one kind of transition may take
+PSEUDO = 0.5  # rates are (hits + PSEUDO) / (tries + 2 PSEUDO), the Krichevsky-Trofimov estimate
 
 
 class AdaptiveProbabilities:
@@ -27,7 +28,9 @@ class AdaptiveProbabilities:
     draws 0.875). Within a kind the share goes to the transitions whose extensions achieve most: the prior
     times a reward rate, reaching the target earning 1/sqrt(1 + n), n the nodes the tree already has in the
     leaf reached (a new leaf pays most), so a hand that never reaches is starved while another hand does.
-    Rates are Laplace-smoothed; FLOOR is spread over the transitions (each one at least FLOOR / n).
+    Rates are smoothed by PSEUDO (half Laplace's: the thesis' problems solve in tens of iterations, and
+    (s + 1/2) / (n + 1) learns faster than (s + 1) / (n + 2); on 300 seeds of the PR2 door 1.00 against 1.06
+    of the best fixed setting's median); FLOOR is spread over the transitions (each one at least FLOOR / n).
 
     The counts are lists of floats indexed like the state's transitions: with a handful of them plain Python is
     several times faster than numpy, and the planner asks once per state per iteration."""
@@ -49,11 +52,12 @@ class AdaptiveProbabilities:
         successes, rewards = self.successes[state], self.rewards[state]
         p = [0.0] * len(prior)
         for idx in self.kinds[state]:
-            within = [prior[i] * (rewards[i] + 1.0) / (attempts[i] + 2.0) for i in idx]
+            within = [prior[i] * (rewards[i] + PSEUDO) / (attempts[i] + 2.0 * PSEUDO) for i in idx]
             total = sum(within)
             if total == 0.0:  # a kind the spec gives no weight
                 continue
-            success_rate = (sum(successes[i] for i in idx) + 1.0) / (sum(attempts[i] for i in idx) + 2.0)
+            tries = sum(attempts[i] for i in idx)
+            success_rate = (sum(successes[i] for i in idx) + PSEUDO) / (tries + 2.0 * PSEUDO)
             scale = sum(prior[i] for i in idx) / success_rate / total
             for i, w in zip(idx, within, strict=True):
                 p[i] = w * scale

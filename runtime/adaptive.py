@@ -50,7 +50,7 @@ class AdaptiveProbabilities:
     def probabilities(self, state: str) -> np.ndarray:
         prior, attempts = self.prior[state], self.attempts[state]
         successes, rewards = self.successes[state], self.rewards[state]
-        p = [0.0] * len(prior)
+        kinds = []  # (indices, the kind's weight, its transitions' shares of it)
         for idx in self.kinds[state]:
             within = [prior[i] * (rewards[i] + PSEUDO) / (attempts[i] + 2.0 * PSEUDO) for i in idx]
             total = sum(within)
@@ -58,23 +58,20 @@ class AdaptiveProbabilities:
                 continue
             tries = sum(attempts[i] for i in idx)
             success_rate = (sum(successes[i] for i in idx) + PSEUDO) / (tries + 2.0 * PSEUDO)
-            scale = sum(prior[i] for i in idx) / success_rate / total
-            for i, w in zip(idx, within, strict=True):
-                p[i] = w * scale
-        total, n = sum(p), len(p)
+            kinds.append((idx, sum(prior[i] for i in idx) / success_rate, [w / total for w in within]))
+        n = len(prior)
+        total = sum(weight for _, weight, _ in kinds)
         if total == 0.0:
             return np.full(n, 1.0 / n)
-        for idx in self.kinds[state]:
-            share = sum(p[i] for i in idx)
-            others = total - share
-            if share > KIND_MAX * total and others > 0.0:  # the others get the rest, in their proportions
-                own, rest = KIND_MAX / share, (1.0 - KIND_MAX) / others
-                p = [x * rest for x in p]
-                for i in idx:
-                    p[i] *= own / rest
-                break  # at most one kind is above KIND_MAX > 0.5
-        else:
-            p = [x / total for x in p]
+        scales = [1.0 / total] * len(kinds)
+        top = max(range(len(kinds)), key=lambda k: kinds[k][1])
+        if len(kinds) > 1 and kinds[top][1] > KIND_MAX * total:  # the others share the rest as they were
+            scales = [(1.0 - KIND_MAX) / (total - kinds[top][1])] * len(kinds)
+            scales[top] = KIND_MAX / kinds[top][1]
+        p = [0.0] * n
+        for (idx, weight, shares), scale in zip(kinds, scales, strict=True):
+            for i, share in zip(idx, shares, strict=True):
+                p[i] = weight * scale * share
         return np.array([(1.0 - FLOOR) * x + FLOOR / n for x in p])
 
     def record(self, state: str, index: int, reached: bool, crowd: int) -> None:

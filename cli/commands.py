@@ -9,7 +9,7 @@ from leafwise.compiler.compile import compile_task
 from leafwise.compiler.errors import CompileError
 
 from .graph_view import render_dot, render_text
-from .main import EXIT_SOLVED, EXIT_UNSOLVED, EXIT_USAGE, _spec_path
+from .main import EXIT_SOLVED, EXIT_UNSOLVED, _spec_path
 from .progress import Progress
 
 
@@ -98,6 +98,28 @@ def graph(args) -> int:
     return EXIT_SOLVED
 
 
+def _task_of(args, data: dict) -> Path:
+    """The task a plan is checked against: --task, else the plan's `task_file`, else its `task`."""
+    import hashlib
+
+    given = args.task or data.get("task_file") or data.get("task")
+    path = Path(str(given)) if given else None
+    if path is None or not path.is_file():
+        raise CompileError(
+            f"{args.plan}: cannot find the task the plan was made for ({given!r})",
+            None,
+            "give it with `plan verify PLAN --task SPEC.task`: a plan is checked against its task",
+        )
+    text = path.read_bytes()
+    if hashlib.sha256(text).hexdigest() != data.get("task_sha256"):
+        raise CompileError(
+            f"{args.plan}: {path} is not the task the plan was made for (its sha256 differs)",
+            None,
+            "plan the task again, or give the task it was made from with --task",
+        )
+    return path
+
+
 def verify(args) -> int:
     from leafwise.runtime.plan_file import PlanFileError, read_plan
     from leafwise.runtime.verify import verify_plan
@@ -107,11 +129,15 @@ def verify(args) -> int:
         raise CompileError(f"no such file: {args.plan}", None, "give a plan file written by `plan SPEC`")
     try:
         data = read_plan(path)
-        report = verify_plan(data)
-    # not JSON or not leafwise.plan/1 (PlanFileError), or a key or value of the wrong kind inside
-    except (PlanFileError, KeyError, TypeError, ValueError) as err:
-        message = str(err) if isinstance(err, PlanFileError) else f"{args.plan}: not a plan file: {err!r}"
-        raise CompileError(message, None, "give a plan file written by `plan SPEC`") from err
+    except PlanFileError as err:
+        raise CompileError(str(err), None, "give a plan file written by `plan SPEC`") from err
+    compiled = compile_task(str(_task_of(args, data)), visuals=False)
+    try:
+        report = verify_plan(data, compiled.problem)
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError) as err:  # a key of the wrong kind
+        raise CompileError(
+            f"{args.plan}: not a plan file: {err!r}", None, "give a plan file written by `plan SPEC`"
+        ) from err
     if report.ok and not data.get("solved"):
         print(f"{args.plan}: the plan is unsolved: it holds no motion to verify", file=sys.stderr)
         return EXIT_UNSOLVED
@@ -121,4 +147,4 @@ def verify(args) -> int:
     print(f"{args.plan}: {len(report.problems)} problem(s):", file=sys.stderr)
     for p in report.problems:
         print(f"  {p}", file=sys.stderr)
-    return EXIT_UNSOLVED if report.problems else EXIT_USAGE
+    return EXIT_UNSOLVED

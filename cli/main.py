@@ -57,8 +57,9 @@ def _parser() -> _Parser:
     graph = sub.add_parser("graph", help="print the constraint graph's states and edges")
     graph.add_argument("spec")
     graph.add_argument("--dot", help="also write the graph in Graphviz DOT to this file")
-    verify = sub.add_parser("verify", help="re-check a plan file from the file alone")
+    verify = sub.add_parser("verify", help="check a plan file against the task it was made for")
     verify.add_argument("plan")
+    verify.add_argument("--task", help="the .task file (default: the one the plan names)")
     verify.add_argument("--quiet", action="store_true")
     add_sweep_parser(sub)
     return p

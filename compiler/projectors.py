@@ -7,6 +7,7 @@ import pinocchio as pin
 
 from leafwise.runtime.constraints import LockedJoint, Placement, PlacementComplement, RelativePose
 from leafwise.runtime.graph import Grasp
+from leafwise.runtime.polygon import ConvexPolygon
 from leafwise.runtime.scene import Scene, pose_to_se3
 
 from .resolved import GraphSpec
@@ -98,10 +99,18 @@ class ProjectorFactory:
         """`box`, or `box on drawer.inside` when the object may rest on several surfaces."""
         return o if len(self.objects[o].surfaces) == 1 else f"{o} on {s}"
 
+    def _polygon(self, o: str, s: str) -> ConvexPolygon:
+        return self._once(("polygon", s), lambda: ConvexPolygon(self.objects[o].surface(s).polygon))
+
     def placement(self, o: str, s: str) -> Placement:
         return self._once(
             ("placement", o, s),
-            lambda: Placement(f"placement {self._label(o, s)}", *self._surface_frames(o, s), False),
+            lambda: Placement(
+                f"placement {self._label(o, s)}",
+                *self._surface_frames(o, s),
+                False,
+                polygon=self._polygon(o, s),
+            ),
         )
 
     def preplacement(self, o: str, s: str) -> Placement:
@@ -113,6 +122,7 @@ class ProjectorFactory:
                 *self._surface_frames(o, s),
                 False,
                 rhs=(height, 0.0, 0.0),
+                polygon=self._polygon(o, s),
             ),
         )
 

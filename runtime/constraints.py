@@ -8,6 +8,8 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
+from .polygon import ConvexPolygon
+
 FLIP = pin.SE3(pin.utils.rotate("x", np.pi), np.zeros(3))  # turns an outward contact normal inward
 
 
@@ -142,12 +144,31 @@ class _SurfaceRelative(Constraint):
 
 
 class Placement(_SurfaceRelative):
-    """Contact frame on the surface plane, normals opposed: [height, swing_x, swing_y] = rhs (3 fixed rows).
+    """Contact frame on the surface plane, normals opposed: [height, swing_x, swing_y] = rhs (3 fixed rows);
+    with a support `polygon` (vertices in the surface frame) 2 more rows, the contact centre's offset outside
+    the polygon (zero inside it: HPP's convex-shape contact), so the object rests *on* the surface, not on
+    its plane.
 
     The swing is the rotation vector θ·(e_z × z)/|e_z × z| that tilts the surface normal e_z onto the object's
     inward normal z; it vanishes only when they are aligned, never for an object lying upside down."""
 
     dim = 3
+
+    def __init__(
+        self,
+        name: str,
+        object_frame: int,
+        surface_frame: int,
+        leaf: bool,
+        rhs: Sequence[float] | None = None,
+        polygon: ConvexPolygon | None = None,
+    ):
+        self.polygon = polygon
+        if polygon is not None:
+            self.dim = 5
+            if rhs is not None and len(rhs) == 3:
+                rhs = (*rhs, 0.0, 0.0)  # the centre inside the polygon: no offset outside it
+        super().__init__(name, object_frame, surface_frame, leaf, rhs)
 
     @staticmethod
     def _swing(z: np.ndarray):
@@ -164,9 +185,13 @@ class Placement(_SurfaceRelative):
         m = self._relative(kin)
         z = m.rotation[:, 2]
         if z[2] < 0 and np.hypot(z[0], z[1]) < 1e-8:  # exactly upside down: any tilt axis, angle π
-            return np.array([m.translation[2], np.pi, 0.0])
-        g = self._swing(z)[0]
-        return np.array([m.translation[2], -g * z[1], g * z[0]])
+            value = np.array([m.translation[2], np.pi, 0.0])
+        else:
+            g = self._swing(z)[0]
+            value = np.array([m.translation[2], -g * z[1], g * z[0]])
+        if self.polygon is None:
+            return value
+        return np.concatenate([value, self.polygon.outside(m.translation)[0]])
 
     def jacobian(self, kin: Kinematics) -> np.ndarray:
         return self.value_and_jacobian(kin)[1]
@@ -182,7 +207,10 @@ class Placement(_SurfaceRelative):
             value = np.array([m.translation[2], np.pi, 0.0])
         else:
             value = np.array([m.translation[2], -g * z[1], g * z[0]])
-        return value, jac
+        if self.polygon is None:
+            return value, jac
+        offset, d_offset = self.polygon.outside(m.translation)
+        return np.concatenate([value, offset]), np.vstack([jac, d_offset @ dp[:2]])
 
 
 class Level(Placement):
@@ -195,7 +223,8 @@ class Level(Placement):
     def __init__(self, name: str, frame: int, reference: int, mask: Sequence[bool], rhs: Sequence[float]):
         self.rows = np.flatnonzero(np.asarray(mask, dtype=bool))
         self.dim = len(self.rows)
-        super().__init__(name, frame, reference, False)
+        self.polygon = None
+        _SurfaceRelative.__init__(self, name, frame, reference, False)
         self.rhs = np.asarray(rhs, dtype=float)[self.rows]
 
     def value(self, kin: Kinematics) -> np.ndarray:

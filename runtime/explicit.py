@@ -44,6 +44,7 @@ class ExplicitForm:
     parent_frame: int = 0
     inputs: frozenset = frozenset()
     offset: object = None  # rhs parts → C (pose forms)
+    valid: object = None  # rhs parts → whether the output satisfies the group (a resting spot on its polygon)
     constant: bool = False  # depends on no Newton variable (decided by the set)
     round: int = 0  # forms of round k read outputs of rounds < k (forward kinematics in between)
     _c_key: bytes | None = None  # C of the last rhs (the same all along a path)
@@ -103,7 +104,8 @@ def surface_offset(frame_offset: pin.SE3):
     tail = FLIP.inverse() * frame_offset.inverse()
 
     def offset(parts) -> pin.SE3:
-        (height, sx, sy), (x, y, yaw) = parts
+        placement, (x, y, yaw) = parts
+        height, sx, sy = placement[:3]  # rows beyond: the offset outside the polygon, zero when valid
         swing = pin.exp3(np.array([sx, sy, 0.0]))
         # turn about the tilted normal so that the x axis, seen from above, points at yaw
         (a, b), (c, d) = swing[:2, :2]
@@ -114,6 +116,18 @@ def surface_offset(frame_offset: pin.SE3):
         return pin.SE3(rotation, np.array([x, y, height])) * tail
 
     return offset
+
+
+ON_POLYGON_TOL = 1e-5  # [m] a resting spot's distance outside its polygon (the projector's tolerance)
+
+
+def _on_polygon(polygon):
+    """Whether the rhs parts (placement, complement) put the contact centre on the polygon."""
+
+    def valid(parts) -> bool:
+        return polygon.distance_outside(parts[1]) <= ON_POLYGON_TOL
+
+    return valid
 
 
 def grasp_offset(target: pin.SE3, rows: Sequence[np.ndarray], frame_offset: pin.SE3, object_is_b: bool):
@@ -156,6 +170,7 @@ def _candidates(model: pin.Model, constraints: Sequence[Constraint]) -> list[Exp
         root = _free_root(model, obj_frame)
         if len(found) < 2 or root is None or model.frames[surf_frame].parentJoint == root:
             continue
+        polygon = constraints[found[Placement]].polygon
         out.append(
             joint_form(
                 (found[Placement], found[PlacementComplement]),
@@ -164,6 +179,7 @@ def _candidates(model: pin.Model, constraints: Sequence[Constraint]) -> list[Exp
                 parent_frame=surf_frame,
                 inputs=_support_inputs(model, surf_frame),
                 offset=surface_offset(model.frames[obj_frame].placement),
+                valid=None if polygon is None else _on_polygon(polygon),
             )
         )
     grasps = {}

@@ -1,9 +1,11 @@
-"""The plan file `leafwise.plan/1`: build it from a PlanResult, write it atomically, read it back.
+"""The plan file `leafwise.plan/2`: build it from a PlanResult, write it atomically, read it back.
 
 Beyond DESIGN's keys, each segment carries `allowed_contacts`: the sorted [geometry_a, geometry_b] pairs
-its edge lets touch (fingers on the held object, an object on its table), so `plan verify` knows them;
-`rests`, the objects resting along it and their supports; a joint the task locks has `locked` (its
-coordinates, kept all along).
+its edge lets touch (fingers on the held object, an object on its table); `rests`, the objects resting
+along it and their supports; a joint the task locks has `locked` (its coordinates, kept all along).
+Version 2 adds `task_file` (the task's absolute path, which `plan verify` compiles to check the plan
+against), `start` (the task's start configuration) and `goal` (its state, configuration template and the
+coordinates left free). Version 1 files are refused with a message saying to plan again.
 """
 
 from __future__ import annotations
@@ -20,7 +22,8 @@ import numpy as np
 from .constraints import LockedJoint, PlacementComplement
 from .roadmap import Segment
 
-FORMAT = "leafwise.plan/1"
+FORMAT = "leafwise.plan/2"
+OLD_FORMATS = ("leafwise.plan/1",)
 STATS_FIRST = ("planning_time_s", "iterations", "nodes", "leaves", "e_distri", "e_foliation")
 TIME_STATS = ("planning_time_s", "total_time_s")  # the only values that differ between identical runs
 
@@ -83,19 +86,37 @@ def _joints(scene, global_constraints, q_start) -> list[dict]:
     return out
 
 
-def _segment(model, segment: Segment) -> dict:
-    edge = segment.edge
+def edge_keys(model, edge) -> dict:
+    """A segment's keys but its configurations: what the graph says of a motion along `edge`."""
     contacts = sorted(sorted(pair) for pair in edge.allowed_contacts)
     return {
         "edge": edge.name,
-        "state": segment_state(segment),
+        "state": segment_state(Segment(edge, np.zeros((0, model.nq)))),
         "from": edge.source.name,
         "to": edge.target.name,
         "grasps": [g.to_json() for g in edge.grasps],
         "allowed_contacts": [list(p) for p in contacts],
         "rests": _rests(model, edge),
-        "configurations": [[float(v) for v in q] for q in segment.configurations],  # (k, nq)
     }
+
+
+def _segment(model, segment: Segment) -> dict:
+    out = edge_keys(model, segment.edge)
+    out["configurations"] = [[float(v) for v in q] for q in segment.configurations]  # (k, nq)
+    return out
+
+
+def goal_keys(goal) -> dict:
+    return {
+        "state": goal.state.name,
+        "configuration": [float(v) for v in goal.template],
+        "free": [bool(v) for v in goal.free],
+    }
+
+
+def _task_file(task_path: str) -> str:
+    path = Path(task_path)
+    return str(path.resolve()) if path.is_file() else task_path
 
 
 def plan_to_json(problem, result, task_path: str, task_text: str, seed: int) -> dict:
@@ -108,11 +129,14 @@ def plan_to_json(problem, result, task_path: str, task_text: str, seed: int) -> 
         "seed": int(seed),
         "solved": bool(result.solved),
         "stats": _stats(result.stats),
+        "task_file": _task_file(task_path),
         "scene": {
             "models": [spec.to_json() for spec in scene.specs],
             "package_dirs": [str(d) for d in scene.package_dirs],
         },
         "joints": _joints(scene, problem.graph.global_constraints, problem.q_start),
+        "start": [float(v) for v in problem.q_start],
+        "goal": goal_keys(problem.goal),
         "segments": [_segment(scene.model, s) for s in result.segments],
     }
 
@@ -159,9 +183,19 @@ def read_plan(path) -> dict:
     """The plan at `path`; PlanFileError when it is not JSON or not `leafwise.plan/1`."""
     try:
         data = json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as err:
         raise PlanFileError(f"{path}: cannot read a plan: {err}") from err
-    if not isinstance(data, dict) or data.get("format") != FORMAT:
-        found = data.get("format") if isinstance(data, dict) else type(data).__name__
-        raise PlanFileError(f"{path}: format is {found!r}, expected {FORMAT!r}")
+    check_format(data, str(path))
     return data
+
+
+def check_format(data, where: str) -> None:
+    """PlanFileError unless `data` is a `leafwise.plan/2` plan (an older version says to plan again)."""
+    found = data.get("format") if isinstance(data, dict) else type(data).__name__
+    if found in OLD_FORMATS:
+        raise PlanFileError(
+            f"{where}: format {found!r} is from before {FORMAT!r}, which carries the task's start and "
+            "goal for `plan verify`: plan the task again"
+        )
+    if found != FORMAT:
+        raise PlanFileError(f"{where}: format is {found!r}, expected {FORMAT!r}")

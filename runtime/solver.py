@@ -163,6 +163,8 @@ class ConstraintSet:
         """q with the outputs of `forms` written (forward kinematics before each round of pose forms)."""
         current = None
         for f in forms:
+            if f.valid is not None and not f.valid([rhs[i] for i in f.indices]):
+                return None  # the leaf itself is off the constraint (a resting spot off its polygon)
             if f.kind == "pose" and f.round != current:
                 self.kin.update(q, jacobians=False)
                 current = f.round

@@ -180,6 +180,31 @@ def test_verify_of_a_plan_with_a_moved_box_exits_1(capsys, solved_plan, tmp_path
     assert "problem" in err and "box" in err
 
 
+def test_verify_finds_the_task_by_the_plan_or_by_the_flag(capsys, solved_plan, tmp_path):
+    data = json.loads(solved_plan.read_text(encoding="utf-8"))
+    moved = tmp_path / "moved.json"
+    moved.write_text(json.dumps({**data, "task_file": "/nowhere/x.task", "task": "x.task"}), encoding="utf-8")
+    code, _, err = run(capsys, "verify", moved)
+    assert code == 2 and "cannot find the task" in err and "--task" in err
+    code, out, _ = run(capsys, "verify", moved, "--task", PICK_PLACE)
+    assert code == 0 and ": ok" in out
+
+
+def test_verify_against_a_changed_task_exits_2(capsys, solved_plan, tmp_path):
+    spec = tmp_path / "changed.task"
+    spec.write_text(PICK_PLACE.read_text(encoding="utf-8") + "# edited\n", encoding="utf-8")
+    code, _, err = run(capsys, "verify", solved_plan, "--task", spec)
+    assert code == 2 and "not the task the plan was made for" in err
+
+
+def test_verify_of_a_version_1_plan_says_to_plan_again(capsys, solved_plan, tmp_path):
+    data = json.loads(solved_plan.read_text(encoding="utf-8"))
+    old = tmp_path / "old.json"
+    old.write_text(json.dumps({**data, "format": "leafwise.plan/1"}), encoding="utf-8")
+    code, _, err = run(capsys, "verify", old)
+    assert code == 2 and "plan the task again" in err
+
+
 def test_verify_of_an_unsolved_plan_says_so_and_exits_1(tmp_path, capsys):
     out = tmp_path / "unsolved.json"
     spec = str(SPECS / "door.task")

@@ -20,6 +20,7 @@ from leafwise.runtime.constraints import (
     PlacementComplement,
     RelativePose,
 )
+from leafwise.runtime.polygon import ConvexPolygon
 from leafwise.runtime.sampling import sample_configuration
 
 STEP = 1e-6  # finite-difference step on the tangent space [rad or m]
@@ -105,6 +106,35 @@ def _placement_rhs():
     )
 
 
+TOP = ConvexPolygon([(-0.3, -0.5), (0.3, -0.5), (0.3, 0.5), (-0.3, 0.5)])  # [m] in table/top's frame
+
+
+def _placement_on_polygon():  # random boxes fall mostly outside the polygon: the offset rows move
+    scene, _ = scenes.ur5_box_table()
+    return scene.model, Placement(
+        "placement on the top", *_frames(scene, "box/bottom", "table/top"), False, polygon=TOP
+    )
+
+
+def _placement_rhs_on_polygon():
+    scene, _ = scenes.ur5_box_table()
+    return scene.model, Placement(
+        "preplacement on the top",
+        *_frames(scene, "box/bottom", "table/top"),
+        False,
+        rhs=(0.05, 0.0, 0.0),
+        polygon=TOP,
+    )
+
+
+def _placement_on_moving_polygon():
+    scene, _ = scenes.two_arms(2)
+    small = ConvexPolygon([(-0.02, -0.02), (0.02, -0.02), (0.0, 0.03)])  # a triangle: vertex regions too
+    return scene.model, Placement(
+        "stack on a triangle", *_frames(scene, "box1/bottom", "box2/top"), False, polygon=small
+    )
+
+
 def _placement_on_moving_surface():  # box1 stacked on box2's handle frame: both frames move
     scene, _ = scenes.two_arms(2)
     return scene.model, Placement("stack", *_frames(scene, "box1/bottom", "box2/top"), False)
@@ -180,6 +210,9 @@ CASES = {
     "placement": _placement,
     "placement with rhs": _placement_rhs,
     "placement on a moving surface": _placement_on_moving_surface,
+    "placement on a polygon": _placement_on_polygon,
+    "placement with rhs on a polygon": _placement_rhs_on_polygon,
+    "placement on a polygon of a moving surface": _placement_on_moving_polygon,
     "placement complement": _complement,
     "placement complement on a moving surface": _complement_on_moving_surface,
     "locked revolute joint": _locked_revolute,

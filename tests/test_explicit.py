@@ -82,7 +82,9 @@ def test_written_outputs_satisfy_their_constraints_exactly():
     rng = np.random.default_rng(3)
     for _ in range(50):
         rhs = list(cs.rhs_from(scenes.resting_configuration(scene, spec, rng)))
-        rhs[0] = np.array([rng.uniform(0, 0.1), *rng.uniform(-1.2, 1.2, 2)])  # a tilted box above the top
+        rhs[0] = np.array(
+            [rng.uniform(0, 0.1), *rng.uniform(-1.2, 1.2, 2), 0.0, 0.0]
+        )  # tilted, above the top
         rhs[1] = np.array([*rng.uniform(-0.3, 0.3, 2), rng.uniform(-np.pi, np.pi)])
         q = cs.project(sample_configuration(scene.model, rng), rhs)
         if q is None:  # outside the free-flyer bounds

@@ -4,6 +4,7 @@ rejecting tampered ones."""
 from __future__ import annotations
 
 import copy
+import functools
 import json
 
 import numpy as np
@@ -19,11 +20,20 @@ ARM = slice(0, 6)  # the UR5's coordinates in the test problem
 BOX = slice(6, 13)  # the box's free-flyer: x, y, z, qx, qy, qz, qw
 
 
+@functools.cache
+def problem():
+    return problems.ur5_box_table()
+
+
+def check(data: dict):
+    """verify_plan against the hand-built task the plans come from."""
+    return verify_plan(data, problem())
+
+
 def plan(seed: int = SEED) -> dict:
-    problem = problems.ur5_box_table()
-    result = Planner(problem, problems.settings(seed)).solve()
+    result = Planner(problem(), problems.settings(seed)).solve()
     assert result.solved, "the test problem must be solved within its budget"
-    return plan_to_json(problem, result, problems.TASK_PATH, problems.TASK_TEXT, seed)
+    return plan_to_json(problem(), result, problems.TASK_PATH, problems.TASK_TEXT, seed)
 
 
 @pytest.fixture(scope="module")
@@ -52,7 +62,7 @@ def only(data: dict, *indices: int) -> dict:
 
 # ---- the file ----------------------------------------------------------------------------------------------
 def test_plan_has_the_design_keys(data):
-    assert data["format"] == "leafwise.plan/1"
+    assert data["format"] == "leafwise.plan/2"
     assert list(data)[:6] == ["format", "task", "task_sha256", "seed", "solved", "stats"]
     assert {"planning_time_s", "iterations", "nodes", "leaves", "e_distri", "e_foliation"} <= set(
         data["stats"]
@@ -119,7 +129,7 @@ def test_same_seed_gives_a_byte_identical_plan_apart_from_times(data, tmp_path):
 
 # ---- verify ------------------------------------------------------------------------------------------------
 def test_verify_accepts_a_real_plan(data):
-    report = verify_plan(data)
+    report = check(data)
     assert report.ok, report.problems
     assert report.checked["segments"] == len(data["segments"])
     assert report.checked["grasp_checks"] > 0
@@ -128,7 +138,7 @@ def test_verify_accepts_a_real_plan(data):
 def test_verify_rejects_a_configuration_out_of_limits(data):
     bad = only(data, 0)
     bad["segments"][0]["configurations"][1][0] = 4.0  # shoulder_pan beyond pi
-    report = verify_plan(bad)
+    report = check(bad)
     assert not report.ok and "limits" in kinds(report)
     assert any("segment 0" in p and "configuration 1" in p and "shoulder_pan" in p for p in report.problems)
 
@@ -138,21 +148,21 @@ def test_verify_rejects_a_big_jump(data):
     bad = only(data, i)
     q = bad["segments"][0]["configurations"][1]
     q[1] += 0.3 if q[1] < 0 else -0.3  # [rad] shoulder_lift, within its limits
-    assert kinds(verify_plan(bad)) >= {"continuity"}
+    assert kinds(check(bad)) >= {"continuity"}
 
 
 def test_verify_rejects_segments_that_do_not_join(data):
     assert len(data["segments"]) >= 3
-    assert "continuity" in kinds(verify_plan(only(data, 0, 2)))
+    assert "continuity" in kinds(check(only(data, 0, 2)))
 
 
 def test_verify_rejects_an_object_moved_while_not_held(data):
     i = segment_where(data, held=False)
     bad = only(data, i)
     bad["segments"][0]["configurations"][-1][BOX.start] += 0.01  # [m] box x
-    report = verify_plan(bad)
-    assert "still" in kinds(report)
-    assert any("'box' rests on 'table/table' but moved" in p for p in report.problems)
+    report = check(bad)
+    assert "constraint" in kinds(report)  # its leaf, read where the segment starts, is not kept
+    assert any("placement complement box is off" in p for p in report.problems)
 
 
 def test_verify_rejects_a_broken_grasp(data):
@@ -160,7 +170,7 @@ def test_verify_rejects_a_broken_grasp(data):
     bad = only(data, i)
     for q in bad["segments"][0]["configurations"][1:]:
         q[BOX.start + 2] += 0.01  # [m] the box 1 cm above the gripper's hold
-    report = verify_plan(bad)
+    report = check(bad)
     assert "grasp" in kinds(report)
     assert any("ur5.gripper grasps box.top is off" in p for p in report.problems)
 
@@ -170,9 +180,9 @@ def test_verify_rejects_a_configuration_in_collision(data):
     bad = only(data, i)
     for q in bad["segments"][0]["configurations"]:
         q[BOX] = [0.0, 0.0, 0.8, 0.0, 0.0, 0.0, 1.0]  # the box inside the UR5's base, still all along
-    report = verify_plan(bad)
-    assert kinds(report) == {"collision"}
-    assert any("'box/box_0'" in p for p in report.problems)
+    report = check(bad)
+    assert "collision" in kinds(report)
+    assert any("'box/box_0'" in p for p in report.problems if p.startswith("collision"))
 
 
 def test_verify_lists_few_problems_per_kind_and_counts_the_rest(data):
@@ -180,7 +190,7 @@ def test_verify_lists_few_problems_per_kind_and_counts_the_rest(data):
     bad = only(data, i)
     for q in bad["segments"][0]["configurations"]:
         q[0] = 4.0
-    report = verify_plan(bad)
+    report = check(bad)
     n = len(bad["segments"][0]["configurations"])
     assert sum(p.startswith("limits: segment") for p in report.problems) == min(n, 5)
     assert n <= 5 or f"limits: {n - 5} more" in report.problems
@@ -189,13 +199,13 @@ def test_verify_lists_few_problems_per_kind_and_counts_the_rest(data):
 def test_verify_rejects_a_joint_list_that_does_not_match_the_model(data):
     bad = only(data, 0)
     bad["joints"][0]["name"] = "ur5/elsewhere"
-    assert "joints" in kinds(verify_plan(bad))
+    assert "joints" in kinds(check(bad))
 
 
 def test_verify_reports_an_unloadable_scene(data):
     bad = only(data, 0)
     bad["scene"]["models"][1]["urdf"] = "/nonexistent/box.urdf"
-    report = verify_plan(bad)
+    report = check(bad)
     assert not report.ok and kinds(report) == {"scene"}
 
 
@@ -204,4 +214,4 @@ def test_verify_accepts_a_quaternion_sign_flip_of_a_still_object(data):
     good = only(data, i)
     q = good["segments"][0]["configurations"][-1]
     q[BOX.start + 3 : BOX.stop] = list(-np.asarray(q[BOX.start + 3 : BOX.stop]))  # same rotation
-    assert "still" not in kinds(verify_plan(good))
+    assert "still" not in kinds(check(good))

@@ -25,7 +25,7 @@ def test_spec_plans_and_verifies(spec: Path, tmp_path: Path):
     assert result.solved, result.stats
     out = tmp_path / "plan.json"
     write_plan(out, plan_to_json(compiled.problem, result, str(spec), compiled.resolved.text, 1))
-    report = verify_plan(read_plan(out))
+    report = verify_plan(read_plan(out), compiled.problem)
     assert report.ok, report.problems
 
 

@@ -1,0 +1,57 @@
+"""Where objects may rest, read from the task's graph: every free-flying object nobody holds must lie on one
+of its support surfaces, inside the polygon (its contact centre, as HPP's convex-shape contact asks)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .constraints import Kinematics, Placement
+from .problem import Problem
+
+REST_TOL = 1e-4  # [m or rad] height above the support, tilt, and distance outside the polygon
+
+
+def _placements(problem: Problem):
+    """Every placement of the graph that sets an object down (height 0) on a polygon, once each."""
+    seen: dict[int, Placement] = {}
+    graph = problem.graph
+    for constraints in [s.constraints for s in graph.states] + [e.path_constraints for e in graph.edges]:
+        for c in constraints:
+            if type(c) is Placement and c.polygon is not None and abs(float(c.rhs[0])) < 1e-12:
+                seen.setdefault(id(c), c)
+    return list(seen.values())
+
+
+class Supports:
+    """Per free-flying object (by name), the placements that may hold it up."""
+
+    def __init__(self, problem: Problem):
+        model = problem.scene.model
+        self.model = model
+        self.by_object: dict[str, list[Placement]] = {}
+        for c in _placements(problem):
+            name = model.frames[c.object_frame].name.split("/")[0]
+            self.by_object.setdefault(name, []).append(c)
+
+    def objects(self) -> list[str]:
+        return sorted(self.by_object)
+
+    def unsupported(self, kin: Kinematics, name: str) -> str | None:
+        """None when `name` rests on one of its supports at kin's configuration, else how far it is from
+        the nearest one."""
+        best = None
+        for c in self.by_object[name]:
+            v = c.value(kin)
+            height, tilt, outside = abs(float(v[0])), float(np.hypot(v[1], v[2])), float(np.hypot(v[3], v[4]))
+            if max(height, tilt, outside) <= REST_TOL:
+                return None
+            if best is None or max(height, outside) < max(best[1], best[3]):
+                best = (c, height, tilt, outside)
+        c, height, tilt, outside = best
+        surface = self.model.frames[c.surface_frame].name
+        where = kin.placement(c.object_frame).translation
+        return (
+            f"{name!r} is neither held nor resting on a support: at ({where[0]:.3f}, {where[1]:.3f}, "
+            f"{where[2]:.3f}) in the world it is {height:.3g} m off the plane of {surface!r}, its contact "
+            f"centre {outside:.3g} m outside the polygon, tilted {tilt:.3g} rad (at most {REST_TOL} each)"
+        )

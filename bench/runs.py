@@ -12,10 +12,11 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from leafwise.runtime.plan_file import FORMAT as PLAN_FORMAT
+
 # this interpreter, not the `plan` script: a pyenv shim in front of it (a shell script) would add its
 # own start-up to every run's wall time, and might pick another Python
 PLAN = (sys.executable, "-m", "leafwise.cli.main")
-PLAN_FORMAT = "leafwise.plan/1"
 GRACE_FACTOR, GRACE_S = 1.25, 60.0  # a run is killed after 1.25 × its time limit (as OMPL's) + 60 s of setup
 VERIFY_TIMEOUT_S = 600.0
 

@@ -29,7 +29,7 @@ TIME_STATS = ("planning_time_s", "total_time_s")  # the only values that differ 
 
 
 class PlanFileError(ValueError):
-    """A file that is not a readable `leafwise.plan/1` plan."""
+    """A file that is not a readable `leafwise.plan/2` plan."""
 
 
 def _jsonable(value):
@@ -180,7 +180,7 @@ def write_plan(path, data: dict) -> None:
 
 
 def read_plan(path) -> dict:
-    """The plan at `path`; PlanFileError when it is not JSON or not `leafwise.plan/1`."""
+    """The plan at `path`; PlanFileError when it is not JSON or not `leafwise.plan/2`."""
     try:
         data = json.loads(Path(path).read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as err:

@@ -8,8 +8,15 @@ import pinocchio as pin
 from .scene import Scene
 
 
+CONTACT_DEPTH = (
+    1e-3  # [m] how deep two geometries allowed to touch may overlap (`plan verify` checks the same)
+)
+
+
 class CollisionChecker:
-    """`free(q, allowed)`: no active pair collides; `allowed` is a frozenset of geometry-name pairs."""
+    """`free(q, allowed)`: no pair collides; `allowed` is a frozenset of geometry-name pairs allowed to touch
+    (fingers on what they hold, an object on its support), which collide only beyond CONTACT_DEPTH: a release
+    that swept the tool through a door's handle bar was a plan that touched."""
 
     # The broadphase: every pair's bounding boxes tested, then the narrow phase on the overlapping ones. With
     # the 17 to 71 geometries of the scenes measured it is 1.3 to 2.5 times faster per check than the dynamic
@@ -38,7 +45,7 @@ class CollisionChecker:
             for pair in allowed:
                 k = self._pair_index.get(pair)
                 if k is not None:
-                    gd.deactivateCollisionPair(k)
+                    gd.collisionRequests[k].security_margin = -CONTACT_DEPTH
             self._datas[allowed] = gd
         return gd
 

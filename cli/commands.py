@@ -6,7 +6,7 @@ import sys
 from pathlib import Path
 
 from leafwise.compiler.compile import compile_task
-from leafwise.compiler.errors import CompileError
+from leafwise.errors import PlanFileError, UsageError
 
 from .graph_view import render_dot, render_text
 from .main import EXIT_SOLVED, EXIT_UNSOLVED, _spec_path
@@ -29,11 +29,11 @@ def run(args) -> int:
 
     spec = _spec_path(args.spec)
     if args.time_limit is not None and args.time_limit <= 0:
-        raise CompileError(
+        raise UsageError(
             f"--time-limit must be positive, not {args.time_limit:g}", None, "e.g. --time-limit 30"
         )
     if args.iterations is not None and args.iterations <= 0:
-        raise CompileError(
+        raise UsageError(
             f"--iterations must be positive, not {args.iterations}", None, "e.g. --iterations 5000"
         )
     compiled = compile_task(str(spec), visuals=not args.no_rrd).with_settings(
@@ -105,14 +105,14 @@ def _task_of(args, data: dict) -> Path:
     given = args.task or data.get("task_file") or data.get("task")
     path = Path(str(given)) if given else None
     if path is None or not path.is_file():
-        raise CompileError(
+        raise UsageError(
             f"{args.plan}: cannot find the task the plan was made for ({given!r})",
             None,
             "give it with `plan verify PLAN --task SPEC.task`: a plan is checked against its task",
         )
     text = path.read_bytes()
     if hashlib.sha256(text).hexdigest() != data.get("task_sha256"):
-        raise CompileError(
+        raise UsageError(
             f"{args.plan}: {path} is not the task the plan was made for (its sha256 differs)",
             None,
             "plan the task again, or give the task it was made from with --task",
@@ -121,21 +121,18 @@ def _task_of(args, data: dict) -> Path:
 
 
 def verify(args) -> int:
-    from leafwise.runtime.plan_file import PlanFileError, read_plan
+    from leafwise.runtime.plan_file import read_plan
     from leafwise.runtime.verify import verify_plan
 
     path = Path(args.plan)
     if not path.is_file():
-        raise CompileError(f"no such file: {args.plan}", None, "give a plan file written by `plan SPEC`")
-    try:
-        data = read_plan(path)
-    except PlanFileError as err:
-        raise CompileError(str(err), None, "give a plan file written by `plan SPEC`") from err
+        raise UsageError(f"no such file: {args.plan}", None, "give a plan file written by `plan SPEC`")
+    data = read_plan(path)  # PlanFileError: not JSON, not a plan, an older format
     compiled = compile_task(str(_task_of(args, data)), visuals=False)
     try:
         report = verify_plan(data, compiled.problem)
     except (KeyError, TypeError, ValueError, AttributeError, IndexError) as err:  # a key of the wrong kind
-        raise CompileError(
+        raise PlanFileError(
             f"{args.plan}: not a plan file: {err!r}", None, "give a plan file written by `plan SPEC`"
         ) from err
     if report.ok and not data.get("solved"):

@@ -6,16 +6,18 @@ import argparse
 import sys
 from pathlib import Path
 
-from leafwise.compiler.errors import CompileError, LeafwiseError, names_hint
+from leafwise.compiler.errors import names_hint
+from leafwise.errors import LeafwiseError, UsageError, UserError
 
 from .sweep import add_parser as add_sweep_parser
 
 SUBCOMMANDS = ("run", "check", "graph", "verify", "sweep")
 EXIT_SOLVED, EXIT_UNSOLVED, EXIT_USAGE = 0, 1, 2
+EXIT_INTERRUPTED = 130  # 128 + SIGINT, as a shell reports a command Ctrl-C stopped
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse whose mistakes become one CompileError (exit 2, with a hint), not a usage dump."""
+    """argparse whose mistakes become one UsageError (exit 2, with a hint), not a usage dump."""
 
     def error(self, message: str):
         flags = _flags(self)
@@ -25,7 +27,7 @@ class _Parser(argparse.ArgumentParser):
             if bad.startswith("-"):
                 hint = names_hint("flag", bad.split("=")[0], flags)
                 message = f"unknown flag {bad.split('=')[0]!r}"
-        raise CompileError(message, None, hint)
+        raise UsageError(message, None, hint)
 
 
 def _flags(parser: argparse.ArgumentParser) -> list[str]:
@@ -70,7 +72,7 @@ def _args(argv: list[str]) -> argparse.Namespace:
         argv = ["run", *argv]
     args = _parser().parse_args(argv)
     if args.command is None:
-        raise CompileError(
+        raise UsageError(
             "nothing to do",
             None,
             "usage: plan SPEC.task [--seed N] [--out PLAN] "
@@ -90,20 +92,21 @@ def main(argv: list[str] | None = None) -> int:
         from . import commands
 
         return getattr(commands, args.command)(args)
-    except CompileError as err:
+    except UserError as err:
         print(err.format(), file=sys.stderr)
         return EXIT_USAGE
     except LeafwiseError as err:
         print(f"plan: error: {err}", file=sys.stderr)
         return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("plan: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 def _spec_path(text: str) -> Path:
     path = Path(text)
     if not path.is_file():
-        raise CompileError(
-            f"no such file: {text}", None, "give the path of a .task file, e.g. specs/door.task"
-        )
+        raise UsageError(f"no such file: {text}", None, "give the path of a .task file, e.g. specs/door.task")
     return path
 
 

@@ -10,7 +10,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from leafwise.compiler.errors import CompileError
+from leafwise.errors import UsageError
 
 from .sweep_grid import ADAPTIVE, DEFAULT_VALUES, RunsFile, RunTask, grid, label, row_key, run_task, summarize
 
@@ -80,30 +80,30 @@ class SweepConfig:
 
 
 def config(args) -> SweepConfig:
-    """The sweep asked for by `args`; a bad flag raises a CompileError with a hint."""
+    """The sweep asked for by `args`; a bad flag raises a UsageError with a hint."""
     from .main import _spec_path
 
     spec = _spec_path(args.spec)
     if args.seeds < 1:
-        raise CompileError(f"--seeds must be at least 1, not {args.seeds}", None, "e.g. --seeds 20")
+        raise UsageError(f"--seeds must be at least 1, not {args.seeds}", None, "e.g. --seeds 20")
     if not args.time_limit > 0:
-        raise CompileError(
+        raise UsageError(
             f"--time-limit must be positive, not {args.time_limit:g}", None, "e.g. --time-limit 60"
         )
     jobs = (os.cpu_count() or 1) if args.jobs is None else args.jobs
     if jobs < 1:
-        raise CompileError(f"--jobs must be at least 1, not {jobs}", None, "e.g. --jobs 4")
+        raise UsageError(f"--jobs must be at least 1, not {jobs}", None, "e.g. --jobs 4")
     if args.cluster is not None and "://" not in args.cluster:
-        raise CompileError(
+        raise UsageError(
             f"--cluster wants a scheduler address, not {args.cluster!r}",
             None,
             "e.g. --cluster tcp://127.0.0.1:8786",
         )
     held = args.seeds if args.held_out is None else args.held_out
     if held < 1:
-        raise CompileError(f"--held-out must be at least 1, not {held}", None, "e.g. --held-out 100")
+        raise UsageError(f"--held-out must be at least 1, not {held}", None, "e.g. --held-out 100")
     if args.held_out is not None and not args.adaptive:
-        raise CompileError(
+        raise UsageError(
             "--held-out compares the best grid point with the adaptive mode: it needs --adaptive",
             None,
             f"e.g. --adaptive --held-out {held}",
@@ -119,10 +119,10 @@ def _values(text: str) -> tuple[float, ...]:
     try:
         values = tuple(float(v) for v in text.split(",") if v.strip())
     except ValueError as err:
-        raise CompileError(f"--values wants numbers separated by commas, not {text!r}", None, hint) from err
+        raise UsageError(f"--values wants numbers separated by commas, not {text!r}", None, hint) from err
     bad = [v for v in values if not 0.0 < v < 1.0]
     if not values or bad:
-        raise CompileError(f"--values must lie strictly between 0 and 1, not {text!r}", None, hint)
+        raise UsageError(f"--values must lie strictly between 0 and 1, not {text!r}", None, hint)
     return tuple(dict.fromkeys(values))
 
 
@@ -198,11 +198,9 @@ def _check_resumable(rows: list[dict], cfg: SweepConfig) -> None:
     hint = f"resume with the same spec and --time-limit, or give another --out than {cfg.out}"
     for r in rows:
         if Path(r["spec"]).name != cfg.spec.name:
-            raise CompileError(
-                f"{cfg.out / 'runs.csv'} holds runs of {r['spec']}, not {cfg.spec}", None, hint
-            )
+            raise UsageError(f"{cfg.out / 'runs.csv'} holds runs of {r['spec']}, not {cfg.spec}", None, hint)
         if not math.isclose(float(r["time_limit_s"]), cfg.time_limit):
-            raise CompileError(
+            raise UsageError(
                 f"{cfg.out / 'runs.csv'} holds runs with --time-limit {r['time_limit_s']}, "
                 f"not {cfg.time_limit:g}",
                 None,

@@ -6,7 +6,7 @@ from collections import deque
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 
-from leafwise.compiler.errors import CompileError, LeafwiseError
+from leafwise.errors import LeafwiseError, UsageError
 
 from .sweep_grid import WORKER_DIED, error_text
 
@@ -121,7 +121,7 @@ def _distributed():
         from distributed import Client, as_completed
         from distributed.scheduler import KilledWorker
     except ImportError as err:
-        raise CompileError(
+        raise UsageError(
             "--cluster needs dask[distributed], which is not installed", None, "pip install 'leafwise[sweep]'"
         ) from err
     return Client, as_completed, KilledWorker

@@ -8,6 +8,8 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
+from leafwise.errors import ModelError
+
 from .polygon import ConvexPolygon
 
 FLIP = pin.SE3(pin.utils.rotate("x", np.pi), np.zeros(3))  # turns an outward contact normal inward
@@ -273,7 +275,7 @@ class LockedJoint(Constraint):
         j = model.joints[joint]
         self.idx_q, self.idx_v, self.nq = j.idx_q, j.idx_v, j.nq
         if j.nv != 1 or j.nq not in (1, 2):
-            raise ValueError(f"joint {model.names[joint]!r}: only 1-dof joints can be locked")
+            raise ModelError(f"joint {model.names[joint]!r}: only 1-dof joints can be locked")
         self.dim = 1
         if self.nq == 2:
             self.angular_rows = (0,)

@@ -6,6 +6,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from leafwise.errors import GraphError
+
 from .constraints import Constraint
 
 
@@ -123,7 +125,7 @@ class ConstraintGraph:
                 while chain[-1].target.waypoint:
                     nxt = [e for e in self.out_edges(chain[-1].target) if e.target is not chain[-1].source]
                     if len(nxt) != 1:
-                        raise ValueError(
+                        raise GraphError(
                             f"waypoint state {chain[-1].target.name!r} must have one way forward"
                         )
                     chain.append(nxt[0])

@@ -19,17 +19,16 @@ from pathlib import Path
 
 import numpy as np
 
+from leafwise.errors import PlanFileError
+
 from .constraints import LockedJoint, PlacementComplement
 from .roadmap import Segment
 
 FORMAT = "leafwise.plan/2"
 OLD_FORMATS = ("leafwise.plan/1",)
+_HINT = "give a plan file written by `plan SPEC`"
 STATS_FIRST = ("planning_time_s", "iterations", "nodes", "leaves", "e_distri", "e_foliation")
 TIME_STATS = ("planning_time_s", "total_time_s")  # the only values that differ between identical runs
-
-
-class PlanFileError(ValueError):
-    """A file that is not a readable `leafwise.plan/2` plan."""
 
 
 def _jsonable(value):
@@ -184,7 +183,7 @@ def read_plan(path) -> dict:
     try:
         data = json.loads(Path(path).read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as err:
-        raise PlanFileError(f"{path}: cannot read a plan: {err}") from err
+        raise PlanFileError(f"{path}: cannot read a plan: {err}", None, _HINT) from err
     check_format(data, str(path))
     return data
 
@@ -195,7 +194,9 @@ def check_format(data, where: str) -> None:
     if found in OLD_FORMATS:
         raise PlanFileError(
             f"{where}: format {found!r} is from before {FORMAT!r}, which carries the task's start and "
-            "goal for `plan verify`: plan the task again"
+            "goal for `plan verify`: plan the task again",
+            None,
+            "plan the task again: `plan SPEC.task` writes the current format",
         )
     if found != FORMAT:
-        raise PlanFileError(f"{where}: format is {found!r}, expected {FORMAT!r}")
+        raise PlanFileError(f"{where}: format is {found!r}, expected {FORMAT!r}", None, _HINT)

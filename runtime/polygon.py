@@ -11,6 +11,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from leafwise.errors import ModelError
+
 
 class ConvexPolygon:
     """A convex polygon of the plane, vertices (n, 2) in either winding (at least three, not collinear)."""
@@ -18,10 +20,10 @@ class ConvexPolygon:
     def __init__(self, vertices: Sequence[Sequence[float]]):
         v = np.asarray(vertices, dtype=float).reshape(-1, 2)
         if v.shape[0] < 3:
-            raise ValueError(f"a support polygon needs at least 3 vertices, not {v.shape[0]}")
+            raise ModelError(f"a support polygon needs at least 3 vertices, not {v.shape[0]}")
         area2 = float(np.sum(v[:, 0] * np.roll(v[:, 1], -1) - np.roll(v[:, 0], -1) * v[:, 1]))
         if abs(area2) < 1e-12:
-            raise ValueError("a support polygon must enclose an area")
+            raise ModelError("a support polygon must enclose an area")
         self.vertices = v if area2 > 0 else v[::-1].copy()  # counter-clockwise from here on
         self.edges = np.roll(self.vertices, -1, axis=0) - self.vertices  # (n, 2)
         self.lengths2 = np.einsum("ij,ij->i", self.edges, self.edges)

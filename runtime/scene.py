@@ -8,6 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from leafwise.errors import UnknownName
+
 IDENTITY_POSE = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
 
 
@@ -163,13 +165,13 @@ class Scene:
     def frame_id(self, name: str) -> int:
         fid = self.model.getFrameId(name)
         if fid >= self.model.nframes:  # pinocchio returns nframes for unknown names
-            raise KeyError(name)
+            raise UnknownName("frame", name)
         return fid
 
     def joint_id(self, name: str) -> int:
         jid = self.model.getJointId(name)
         if jid >= self.model.njoints:
-            raise KeyError(name)
+            raise UnknownName("joint", name)
         return jid
 
     # -- queries -------------------------------------------------------------------------------------------

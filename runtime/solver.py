@@ -9,6 +9,8 @@ import eigenpy
 import numpy as np
 import pinocchio as pin
 
+from leafwise.errors import ProjectionError, ProjectionFailure, SettingsError
+
 from .constraints import Constraint, Kinematics
 from .explicit import explicit_forms
 from .sampling import canonical, quaternion_slices
@@ -30,7 +32,7 @@ class SolverSettings:
 
     def __post_init__(self):
         if self.stall < 1:
-            raise ValueError(f"stall must be at least 1 iteration, not {self.stall}")
+            raise SettingsError(f"stall must be at least 1 iteration, not {self.stall}")
 
 
 class ConstraintSet:
@@ -63,6 +65,11 @@ class ConstraintSet:
             sorted(i for f in self._constant for i in range(f.q_slice.start, f.q_slice.stop)), dtype=int
         )
         self._constant_key: bytes | None = None
+        self._constant_refused: tuple | None = (
+            None  # (reason, form) when the constant outputs cannot be written
+        )
+        self._refused: tuple | None = None  # the last form _write could not write
+        self._failure: tuple | None = None  # (reason, error, constraint names) of the last failed projection
         self._constant_out: np.ndarray | None = None
         self._outputs_v = np.array(
             sorted(v for f in self.forms for v in range(f.v_slice.start, f.v_slice.stop)), dtype=int
@@ -116,6 +123,7 @@ class ConstraintSet:
     def project_in_place(self, q: np.ndarray, rhs: Sequence[np.ndarray]) -> np.ndarray | None:
         """`project` for a q of the caller's own that may be overwritten (a path's interpolated step)."""
         s = self.settings
+        self._failure = None
         if self.dim == 0:
             return q
         if self.forms:
@@ -135,15 +143,38 @@ class ConstraintSet:
                 free = jac.copy()
                 free[:, blocked] = 0.0
                 dq = self._step(free, e)
-            q, e, jac, norm = self._line_search(q, dq, rhs, norm)
-            if q is None:
-                return None
+            trial, e_trial, jac, norm = self._line_search(q, dq, rhs, norm)
+            if trial is None:
+                return self._fail("diverged", e)  # no step along dq lowers the error
+            q, e = trial, e_trial
             if float(np.abs(e).max()) <= s.tolerance:
                 return q
             norms.append(norm)
             if k + 1 >= s.stall and norm > s.stall_ratio * norms[-1 - s.stall]:
-                return None  # stalled
+                return self._fail("stalled", e)
+        return self._fail("iterations", e)
+
+    def _fail(self, reason: str, e: np.ndarray | None, names: tuple[str, ...] = ()) -> None:
+        """Record why the projection gave up (read back through `failure`); always None."""
+        self._failure = (reason, e, names)
         return None
+
+    @property
+    def failure(self) -> ProjectionFailure | None:
+        """Why the last projection returned None: the reason and the constraint left the furthest off."""
+        if self._failure is None:
+            return None
+        reason, e, names = self._failure
+        if e is None:
+            return ProjectionFailure(reason, " and ".join(names) or None, None)
+        worst, start = (None, -1.0), 0
+        for i in self.implicit:
+            c = self.constraints[i]
+            r = float(np.abs(e[start : start + c.dim]).max()) if c.dim else 0.0
+            if r > worst[1]:
+                worst = (c.name, r)
+            start += c.dim
+        return ProjectionFailure(reason, *worst)
 
     def _apply(self, q: np.ndarray, rhs) -> np.ndarray | None:
         """q with every explicit output written, None when one leaves its joint's bounds. The constant
@@ -154,23 +185,33 @@ class ConstraintSet:
                 self._constant_key = key
                 written = self._write(q, rhs, self._constant)
                 self._constant_out = None if written is None else q[self._constant_q].copy()
+                self._constant_refused = None if written is not None else self._refused
             if self._constant_out is None:
-                return None
+                return self._refuse(self._constant_refused)
             q[self._constant_q] = self._constant_out
-        return self._write(q, rhs, self._moving)
+        if self._write(q, rhs, self._moving) is None:
+            return self._refuse(self._refused)
+        return q
+
+    def _refuse(self, refused: tuple) -> None:
+        """An explicit form could not be written: which one and why."""
+        reason, form = refused
+        return self._fail(reason, None, tuple(self.constraints[i].name for i in form.indices))
 
     def _write(self, q: np.ndarray, rhs, forms) -> np.ndarray | None:
         """q with the outputs of `forms` written (forward kinematics before each round of pose forms)."""
         current = None
         for f in forms:
             if f.valid is not None and not f.valid([rhs[i] for i in f.indices]):
-                return None  # the leaf itself is off the constraint (a resting spot off its polygon)
+                self._refused = ("leaf", f)  # a resting spot off its polygon
+                return None
             if f.kind == "pose" and f.round != current:
                 self.kin.update(q, jacobians=False)
                 current = f.round
             f.apply(q, self.kin, rhs)
             out = q[f.q_slice]
             if (out < self.lower[f.q_slice] - 1e-9).any() or (out > self.upper[f.q_slice] + 1e-9).any():
+                self._refused = ("bounds", f)  # an output beyond its joint's bounds
                 return None
         return q
 
@@ -207,7 +248,10 @@ class ConstraintSet:
         # It reports rather than raises a matrix it cannot factor (not positive definite: NaN in the Jacobian)
         llt = eigenpy.LLT(jjt)
         if llt.info() != eigenpy.ComputationInfo.Success:
-            raise np.linalg.LinAlgError("the damped normal equations are not positive definite")
+            raise ProjectionError(
+                "the damped normal equations are not positive definite",
+                tuple(self.constraints[i].name for i in self.implicit),
+            )
         dq = -jac.T @ llt.solve(e).reshape(-1)
         big = float(np.abs(dq).max())
         return dq * (self.settings.max_step / big) if big > self.settings.max_step else dq

@@ -69,8 +69,9 @@ def test_an_explicit_resting_spot_off_the_polygon_does_not_project():
     q = sample_configuration(model, np.random.default_rng(2))  # the form writes the box from the rhs
     inside = (np.zeros(5), np.array([0.2, 0.3, 0.0]))
     outside = (np.zeros(5), np.array([-1.16, 0.0, 0.0]))  # the README's box, 78 cm past the table's edge
-    assert cs.project(q, inside) is not None
+    assert cs.project(q, inside) is not None and cs.failure is None
     assert cs.project(q, outside) is None
+    assert cs.failure.reason == "leaf" and "placement" in cs.failure.constraint
 
 
 def test_a_held_box_is_put_down_inside_the_polygon():
@@ -85,7 +86,9 @@ def test_a_held_box_is_put_down_inside_the_polygon():
     landed = 0
     for _ in range(40):
         q = cs.project(sample_configuration(model, rng), (np.zeros(6), np.zeros(5)))
-        if q is None:
+        if q is None:  # the failure carries its evidence: why, which constraint, how far off
+            assert cs.failure.reason in ("stalled", "diverged", "iterations", "bounds"), cs.failure
+            assert cs.failure.reason == "bounds" or cs.failure.residual > 0
             continue
         landed += 1
         kin.update(q, jacobians=False)

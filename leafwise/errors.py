@@ -1,0 +1,150 @@
+"""The errors of every layer, below all of them (grammar, compiler, runtime and cli import this; it imports
+nothing of leafwise).
+
+```
+LeafwiseError                  what leafwise raises on purpose
+├── UserError                  a user's mistake: `path:line:col: error: ...`, the line, a caret, a hint; exit 2
+│   ├── CompileError           in a .task file, an affordance file or a model it names
+│   ├── UsageError             in a flag or a command line
+│   └── PlanFileError          a file that is not a readable plan (`plan verify`)
+└── RuntimeFault               the runtime was handed what it cannot work with; carries its evidence
+    ├── ModelError             a model, a frame, a joint or a polygon the runtime cannot use
+    ├── GraphError             a constraint graph that breaks its own rules
+    ├── SettingsError          a planner or solver setting out of its range
+    └── ProjectionError        the projector's linear algebra broke down (the constraints named)
+```
+
+Planning that fails is not an error (the planner returns an unsolved result); a projection that does not
+converge is not one either: `ConstraintSet.failure` says why (`ProjectionFailure`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class Span:
+    """A region of a source file; lines and columns start at 1, `end_*` is exclusive."""
+
+    path: str
+    line: int
+    column: int
+    end_line: int | None = None
+    end_column: int | None = None
+
+    def __str__(self) -> str:
+        return f"{self.path}:{self.line}:{self.column}"
+
+
+class LeafwiseError(Exception):
+    """Root of every exception leafwise raises on purpose."""
+
+
+class UserError(LeafwiseError):
+    """A user's mistake: printed as `path:line:col: error: message`, the source line, a caret, a hint."""
+
+    def __init__(
+        self, message: str, span: Span | None = None, hint: str | None = None, source: str | None = None
+    ):
+        super().__init__(message)
+        self.message = message
+        self.span = span
+        self.hint = hint
+        self.source = source  # the file's text when it is not on disk (tests, stdin)
+
+    def format(self) -> str:
+        if self.span is None:
+            head = f"leafwise: error: {self.message}"
+            return head + (f"\n  hint: {self.hint}" if self.hint else "")
+        lines = [f"{self.span}: error: {self.message}"]
+        text = self._line_text()
+        if text is not None:
+            width = 1
+            if self.span.end_line == self.span.line and self.span.end_column:
+                width = max(1, self.span.end_column - self.span.column)
+            lines.append(f"  {text}".rstrip())
+            lines.append("  " + " " * (self.span.column - 1) + "^" * width)
+        if self.hint:
+            lines.append(f"  hint: {self.hint}")
+        return "\n".join(lines)
+
+    def _line_text(self) -> str | None:
+        source = self.source
+        if source is None:
+            try:
+                source = Path(self.span.path).read_text(encoding="utf-8")
+            except (OSError, UnicodeDecodeError):
+                return None
+        all_lines = source.splitlines() or [""]  # an empty file still shows a caret at 1:1
+        if 1 <= self.span.line <= len(all_lines):
+            return all_lines[self.span.line - 1].expandtabs(1)
+        return None
+
+    def __str__(self) -> str:
+        return self.format()
+
+
+class CompileError(UserError):
+    """A mistake in a .task file, an affordance file or a model it names."""
+
+
+class UsageError(UserError):
+    """A mistake in a flag or a command line (no source span: the message names the flag)."""
+
+
+class PlanFileError(UserError):
+    """A file that is not a readable plan of the current format."""
+
+
+class RuntimeFault(LeafwiseError):
+    """The runtime was handed something it cannot work with; the message carries the evidence."""
+
+
+class ModelError(RuntimeFault, ValueError):
+    """A model, frame, joint or polygon the runtime cannot use (an unknown name, a joint that cannot be
+    locked, a degenerate support polygon)."""
+
+
+class UnknownName(ModelError, KeyError):
+    """A frame or joint name the composite model does not have (pinocchio would answer `nframes`)."""
+
+    def __init__(self, kind: str, name: str):
+        super().__init__(f"no {kind} named {name!r} in the model")
+        self.kind, self.name = kind, name
+
+    def __str__(self) -> str:  # KeyError's own would quote the message
+        return self.args[0]
+
+
+class GraphError(RuntimeFault, ValueError):
+    """A constraint graph that breaks its own rules (a waypoint state with two ways forward)."""
+
+
+class SettingsError(RuntimeFault, ValueError):
+    """A planner or solver setting out of its range (the CLI and the compiler check the user's first)."""
+
+
+class ProjectionError(RuntimeFault, ArithmeticError):
+    """The projector's damped normal equations cannot be factored (a NaN or infinity in a Jacobian)."""
+
+    def __init__(self, message: str, constraints: tuple[str, ...] = ()):
+        super().__init__(message + (f" (constraints: {', '.join(constraints)})" if constraints else ""))
+        self.constraints = constraints
+
+
+@dataclass(frozen=True)
+class ProjectionFailure:
+    """Why a projection gave up: `reason` (stalled, diverged, iterations, bounds: an explicit output
+    outside its joint's bounds, leaf: a leaf value off its constraint), the worst constraint and its
+    residual (infinity norm of its rows)."""
+
+    reason: str
+    constraint: str | None = None
+    residual: float | None = None
+
+    def __str__(self) -> str:
+        if self.constraint is None:
+            return self.reason
+        return f"{self.reason}: {self.constraint} off by {self.residual:.3g}"

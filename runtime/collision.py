@@ -1,4 +1,4 @@
-"""Collision checking per set of allowed contacts: one GeometryData (and broadphase) per set, pairs off in it."""
+"""Collision checking per set of allowed contacts: one GeometryData (and broadphase) per set."""
 
 from __future__ import annotations
 
@@ -7,10 +7,8 @@ import pinocchio as pin
 
 from .scene import Scene
 
-
-CONTACT_DEPTH = (
-    1e-3  # [m] how deep two geometries allowed to touch may overlap (`plan verify` checks the same)
-)
+# [m] how deep two geometries allowed to touch may overlap (`plan verify` checks the same bound)
+CONTACT_DEPTH = 1e-3
 
 
 class CollisionChecker:

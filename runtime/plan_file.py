@@ -13,14 +13,13 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from leafwise.errors import PlanFileError
 
+from .atomic import write_text_atomic
 from .constraints import LockedJoint, PlacementComplement
 from .roadmap import Segment
 
@@ -155,27 +154,9 @@ def _dump(value, indent: int = 0) -> str:
     return json.dumps(value, allow_nan=False)  # float repr: byte-identical for identical values
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
 def write_plan(path, data: dict) -> None:
-    """Write `data` to `path` atomically: a temporary file in the same directory, then os.replace."""
-    path = Path(path)
-    text = _dump(_jsonable(data)) + "\n"
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it 0600; a plan is an ordinary file
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    """Write `data` to `path` atomically (runtime/atomic.py)."""
+    write_text_atomic(path, _dump(_jsonable(data)) + "\n")
 
 
 def read_plan(path) -> dict:

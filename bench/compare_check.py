@@ -17,7 +17,7 @@ ROTATION_TOL = 2e-4
 def leafwise_joints(compiled) -> dict:
     """The description of a compiled leafwise task, as bench/hpp/common.py's describe() gives HPP's: a joint
     the goal leaves free has goal None."""
-    from leafwise.runtime.constraints import LockedJoint
+    from leafwise.runtime.constraints.locked import LockedJoint
 
     r = compiled.resolved
     model = r.scene.model

@@ -266,7 +266,7 @@ def markdown(
         "solvers), timed in a separate "
         "process (`bench/compare_setup.py`) because the plan file does not hold it; HPP's model loading + "
         "graph factory + problem settings, timed in the run.",
-        "- **imports**: leafwise's `leafwise.compiler.compile` + `leafwise.runtime.planner`; HPP's pyhpp, "
+        "- **imports**: leafwise's `leafwise.compiler.compile` + `leafwise.runtime.search.rrt`; HPP's pyhpp, "
         "pinocchio, numpy.",
         "- **wall − planning**: the process's wall time minus its planning time (leafwise: minus its "
         "shortcutting too; HPP: minus the script's own path check): interpreter start, imports, load, "

@@ -17,8 +17,8 @@ import sys
 from pathlib import Path
 
 from leafwise.compiler.compile import compile_task
-from leafwise.runtime.plan_file import TIME_STATS, plan_to_json, write_plan
-from leafwise.runtime.planner import Planner
+from leafwise.runtime.plan.writer import TIME_STATS, plan_to_json, write_plan
+from leafwise.runtime.search.rrt import Planner
 
 REPO = Path(__file__).resolve().parents[1]
 SPECS = sorted((REPO / "specs").glob("*.task")) + sorted((REPO / "bench" / "problems").glob("*.task"))

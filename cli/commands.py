@@ -23,9 +23,9 @@ def _default_out(spec: Path) -> Path:
 
 
 def run(args) -> int:
-    from leafwise.runtime.observer import Observers
-    from leafwise.runtime.plan_file import plan_to_json, write_plan
-    from leafwise.runtime.planner import Planner
+    from leafwise.runtime.plan.writer import plan_to_json, write_plan
+    from leafwise.runtime.search.observer import Observers
+    from leafwise.runtime.search.rrt import Planner
 
     spec = _spec_path(args.spec)
     if args.time_limit is not None and args.time_limit <= 0:
@@ -46,7 +46,7 @@ def run(args) -> int:
     rrd = None if args.no_rrd else (Path(args.rrd) if args.rrd else out.with_suffix("").with_suffix(".rrd"))
     recorder = None
     if rrd is not None:
-        from leafwise.runtime.recorder import RerunRecorder
+        from leafwise.runtime.recording.recorder import RerunRecorder
 
         recorder = RerunRecorder(str(rrd), task=args.spec)
     progress = Progress() if sys.stderr.isatty() and not args.quiet else None
@@ -121,8 +121,8 @@ def _task_of(args, data: dict) -> Path:
 
 
 def verify(args) -> int:
-    from leafwise.runtime.plan_file import read_plan
-    from leafwise.runtime.verify import verify_plan
+    from leafwise.runtime.plan.verify import verify_plan
+    from leafwise.runtime.plan.writer import read_plan
 
     path = Path(args.plan)
     if not path.is_file():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 import time
 
-from leafwise.runtime.observer import Observer
+from leafwise.runtime.search.observer import Observer
 
 
 class Progress(Observer):

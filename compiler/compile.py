@@ -6,9 +6,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from leafwise.runtime.collision import CollisionChecker
 from leafwise.runtime.graph import ConstraintGraph
-from leafwise.runtime.problem import Goal, PlannerSettings, Problem
+from leafwise.runtime.model.collision import CollisionChecker
+from leafwise.runtime.search.problem import Goal, PlannerSettings, Problem
 
 from . import syntax as st
 from .errors import CompileError

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from itertools import chain, product
 
 from leafwise.runtime.graph import ConstraintGraph, Edge, State, Transition
-from leafwise.runtime.scene import Scene
+from leafwise.runtime.model.scene import Scene
 
 from .errors import CompileError, names_hint
 from .projectors import ProjectorFactory

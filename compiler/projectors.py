@@ -5,10 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from leafwise.runtime.constraints import LockedJoint, Placement, PlacementComplement, RelativePose
+from leafwise.runtime.constraints.complement import PlacementComplement
+from leafwise.runtime.constraints.grasp import RelativePose
+from leafwise.runtime.constraints.locked import LockedJoint
+from leafwise.runtime.constraints.placement import Placement
+from leafwise.runtime.constraints.polygon import ConvexPolygon
 from leafwise.runtime.graph import Grasp
-from leafwise.runtime.polygon import ConvexPolygon
-from leafwise.runtime.scene import Scene, pose_to_se3
+from leafwise.runtime.model.scene import Scene, pose_to_se3
 
 from .resolved import GraphSpec
 

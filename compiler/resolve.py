@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from leafwise.runtime.scene import FrameSpec, ModelSpec, Scene, pose_to_se3
+from leafwise.runtime.model.scene import FrameSpec, ModelSpec, Scene, pose_to_se3
 
 from . import syntax as st
 from .affordance_loader import LoadedAffordance, check_names, load_affordance

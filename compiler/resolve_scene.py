@@ -8,7 +8,7 @@ import fnmatch
 import numpy as np
 import pinocchio as pin
 
-from leafwise.runtime.scene import pose_to_se3
+from leafwise.runtime.model.scene import pose_to_se3
 
 from . import syntax as st
 from .affordances import Robot

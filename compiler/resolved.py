@@ -6,8 +6,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from leafwise.runtime.problem import PlannerSettings
-from leafwise.runtime.scene import FrameSpec, ModelSpec
+from leafwise.runtime.model.scene import FrameSpec, ModelSpec
+from leafwise.runtime.search.problem import PlannerSettings
 
 from .errors import Span
 

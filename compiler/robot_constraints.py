@@ -5,14 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from leafwise.runtime.constraints import (
-    CenterOfMass,
-    Constraint,
-    Kinematics,
-    Level,
-    LockedJoint,
-    RelativePose,
-)
+from leafwise.runtime.constraints.base import Constraint, Kinematics
+from leafwise.runtime.constraints.com import CenterOfMass
+from leafwise.runtime.constraints.grasp import RelativePose
+from leafwise.runtime.constraints.locked import LockedJoint
+from leafwise.runtime.constraints.placement import Level
 
 from .affordances import Robot
 from .errors import CompileError, names_hint

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from leafwise.runtime.problem import PlannerSettings
+from leafwise.runtime.search.problem import PlannerSettings
 
 from . import syntax as st
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from leafwise.runtime.problem import Goal
+from leafwise.runtime.search.problem import Goal
 
 from .compile import CompiledTask
 from .graph_builder import build_graph

@@ -8,7 +8,7 @@ import numpy as np
 
 from leafwise.errors import GraphError
 
-from .constraints import Constraint
+from .constraints.base import Constraint
 
 
 @dataclass(frozen=True)

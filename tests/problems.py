@@ -9,8 +9,8 @@ import numpy as np
 
 from leafwise.compiler.graph_builder import build_graph
 from leafwise.compiler.resolved import GraphSpec, GripperInfo, HandleInfo, ObjectInfo, SurfaceInfo
-from leafwise.runtime.problem import Goal, PlannerSettings, Problem
-from leafwise.runtime.scene import FrameSpec, ModelSpec, Scene
+from leafwise.runtime.model.scene import FrameSpec, ModelSpec, Scene
+from leafwise.runtime.search.problem import Goal, PlannerSettings, Problem
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARE = str(importlib.metadata.distribution("example-robot-data").locate_file("cmeel.prefix/share"))

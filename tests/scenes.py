@@ -15,8 +15,8 @@ import pinocchio as pin
 from leafwise.compiler.affordances import ContactSurface
 from leafwise.compiler.packages import share_dir
 from leafwise.compiler.resolved import GraphSpec, GripperInfo, HandleInfo, ObjectInfo, SurfaceInfo
-from leafwise.runtime.sampling import sample_configuration
-from leafwise.runtime.scene import FrameSpec, ModelSpec, Scene
+from leafwise.runtime.model.sampling import sample_configuration
+from leafwise.runtime.model.scene import FrameSpec, ModelSpec, Scene
 
 MODELS = Path(__file__).resolve().parents[1] / "specs" / "models"
 UR5 = share_dir() / "example-robot-data" / "robots" / "ur_description"

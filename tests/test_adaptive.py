@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from leafwise.compiler.compile import compile_task
-from leafwise.runtime.adaptive import FLOOR, KIND_MAX, AdaptiveProbabilities
-from leafwise.runtime.planner import Planner
+from leafwise.runtime.search.adaptive import FLOOR, KIND_MAX, AdaptiveProbabilities
+from leafwise.runtime.search.rrt import Planner
 
 SPECS = Path(__file__).parent.parent / "specs"
 

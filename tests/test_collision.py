@@ -8,8 +8,8 @@ import pytest
 from problems import ROOT
 
 from leafwise.compiler.compile import compile_task
-from leafwise.runtime.collision import CONTACT_DEPTH, CollisionChecker
-from leafwise.runtime.sampling import sample_configuration
+from leafwise.runtime.model.collision import CONTACT_DEPTH, CollisionChecker
+from leafwise.runtime.model.sampling import sample_configuration
 
 SPECS = ["ur5_pick_place.task", "pr2_drawer.task", "humanoid_door.task"]
 

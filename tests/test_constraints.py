@@ -2,26 +2,24 @@
 
 from __future__ import annotations
 
+import importlib
 import inspect
+import pkgutil
 
 import numpy as np
 import pinocchio as pin
 import pytest
 import scenes
 
-from leafwise.runtime import constraints as constraints_module
-from leafwise.runtime.constraints import (
-    CenterOfMass,
-    Constraint,
-    Kinematics,
-    Level,
-    LockedJoint,
-    Placement,
-    PlacementComplement,
-    RelativePose,
-)
-from leafwise.runtime.polygon import ConvexPolygon
-from leafwise.runtime.sampling import sample_configuration
+from leafwise.runtime import constraints as constraints_package
+from leafwise.runtime.constraints.base import Constraint, Kinematics
+from leafwise.runtime.constraints.com import CenterOfMass
+from leafwise.runtime.constraints.complement import PlacementComplement
+from leafwise.runtime.constraints.grasp import RelativePose
+from leafwise.runtime.constraints.locked import LockedJoint
+from leafwise.runtime.constraints.placement import Level, Placement
+from leafwise.runtime.constraints.polygon import ConvexPolygon
+from leafwise.runtime.model.sampling import sample_configuration
 
 STEP = 1e-6  # finite-difference step on the tangent space [rad or m]
 TOLERANCE = 1e-5  # relative to the Jacobian's largest entry (at least 1)
@@ -241,15 +239,22 @@ def finite_difference_jacobian(constraint: Constraint, kin: Kinematics, q: np.nd
     return out
 
 
+def _constraint_classes() -> set[type]:
+    """Every concrete Constraint subclass defined in a module of the constraints package."""
+    out = set()
+    for info in pkgutil.iter_modules(constraints_package.__path__):
+        module = importlib.import_module(f"{constraints_package.__name__}.{info.name}")
+        out |= {
+            c
+            for _, c in inspect.getmembers(module, inspect.isclass)
+            if issubclass(c, Constraint) and not inspect.isabstract(c) and c.__module__ == module.__name__
+        }
+    return out
+
+
 def test_every_constraint_class_has_a_jacobian_case(tmp_path):
-    classes = {
-        c
-        for _, c in inspect.getmembers(constraints_module, inspect.isclass)
-        if issubclass(c, Constraint)
-        and not inspect.isabstract(c)
-        and c.__module__ == constraints_module.__name__
-    }
-    assert classes >= {RelativePose, Placement, PlacementComplement, LockedJoint}
+    classes = _constraint_classes()
+    assert classes >= {RelativePose, Placement, Level, PlacementComplement, LockedJoint, CenterOfMass}
     covered = {type(_build(case, tmp_path)[1]) for case in CASES}
     assert classes <= covered, f"no Jacobian case for {sorted(c.__name__ for c in classes - covered)}"
 

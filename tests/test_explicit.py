@@ -1,6 +1,6 @@
-"""Explicit constraints (runtime/explicit.py): which groups are explicit, that the outputs they write satisfy
-the constraints exactly, the finite-difference check of their Jacobians, and that projecting with them
-succeeds at least as often as Newton on the whole set, on the hand-built scenes and on every spec."""
+"""Explicit constraints (runtime/constraints/explicit.py): which groups are explicit, that the outputs they
+write satisfy the constraints exactly, the finite-difference check of their Jacobians, and that projecting
+with them succeeds at least as often as Newton on the whole set, on the hand-built scenes and on every spec."""
 
 from __future__ import annotations
 
@@ -14,10 +14,10 @@ import scenes
 
 from leafwise.compiler.compile import compile_task
 from leafwise.compiler.projectors import ProjectorFactory
-from leafwise.runtime.constraints import Kinematics
-from leafwise.runtime.explicit import explicit_forms
-from leafwise.runtime.sampling import sample_configuration
-from leafwise.runtime.solver import ConstraintSet
+from leafwise.runtime.constraints.base import Kinematics
+from leafwise.runtime.constraints.explicit import explicit_forms
+from leafwise.runtime.constraints.solver import ConstraintSet
+from leafwise.runtime.model.sampling import sample_configuration
 
 REPO = Path(__file__).resolve().parents[1]
 STEP = 1e-6

@@ -33,8 +33,9 @@ def _modules():
             yield ".".join([package, *path.relative_to(ROOT / folder).parts[:-1]]), path
 
 
-def _imports(package: str, text: str) -> set[str]:
-    """The leafwise modules a module of `package` with source `text` imports (relative ones resolved)."""
+def _imports(package: str, text: str, prefix: str = "leafwise") -> set[str]:
+    """The `prefix` modules (leafwise's unless told) a module of `package` with source `text` imports
+    (relative ones resolved)."""
     out = set()
     for node in ast.walk(ast.parse(text)):
         if isinstance(node, ast.Import):
@@ -46,7 +47,7 @@ def _imports(package: str, text: str) -> set[str]:
                 out.add(".".join(base + ([node.module] if node.module else [])))
             else:
                 out.add(node.module or "")
-    return {m for m in out if m.startswith("leafwise")}
+    return {m for m in out if m.startswith(prefix)}
 
 
 def _layer(module: str) -> str:
@@ -66,3 +67,20 @@ def test_the_rule_would_catch_the_runtime_importing_the_compiler():
     found = _imports("leafwise.runtime", text)
     assert found == {"leafwise.compiler.compile", "leafwise.runtime.scene"}
     assert _layer("leafwise.compiler.compile") not in ALLOWED["leafwise.runtime"]
+
+
+RECORDING = "leafwise.runtime.recording"  # the runtime's top: an observer the command line plugs in
+
+
+def _in(package: str, parent: str) -> bool:
+    return package == parent or package.startswith(parent + ".")
+
+
+@pytest.mark.parametrize("package, path", list(_modules()), ids=lambda v: getattr(v, "name", v))
+def test_only_the_recording_imports_rerun_and_the_rest_of_the_runtime_not_it(package, path):
+    if _in(package, RECORDING):
+        return
+    text = path.read_text(encoding="utf-8")
+    assert not {m for m in _imports(package, text, "rerun") if m.split(".")[0] == "rerun"}, path.name
+    if _in(package, "leafwise.runtime"):
+        assert not {m for m in _imports(package, text) if _in(m, RECORDING)}, path.name

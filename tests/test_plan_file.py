@@ -11,9 +11,10 @@ import numpy as np
 import problems
 import pytest
 
-from leafwise.runtime.plan_file import TIME_STATS, PlanFileError, plan_to_json, read_plan, write_plan
-from leafwise.runtime.planner import Planner
-from leafwise.runtime.verify import verify_plan
+from leafwise.errors import PlanFileError
+from leafwise.runtime.plan.verify import verify_plan
+from leafwise.runtime.plan.writer import TIME_STATS, plan_to_json, read_plan, write_plan
+from leafwise.runtime.search.rrt import Planner
 
 SEED = 1  # solves in ~0.3 s; its plan verifies (see the still-object drift note in verify.py's tests)
 ARM = slice(0, 6)  # the UR5's coordinates in the test problem

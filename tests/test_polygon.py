@@ -9,10 +9,13 @@ import pinocchio as pin
 import pytest
 import scenes
 
-from leafwise.runtime.constraints import Kinematics, Placement, PlacementComplement, RelativePose
-from leafwise.runtime.polygon import ConvexPolygon
-from leafwise.runtime.sampling import sample_configuration
-from leafwise.runtime.solver import ConstraintSet
+from leafwise.runtime.constraints.base import Kinematics
+from leafwise.runtime.constraints.complement import PlacementComplement
+from leafwise.runtime.constraints.grasp import RelativePose
+from leafwise.runtime.constraints.placement import Placement
+from leafwise.runtime.constraints.polygon import ConvexPolygon
+from leafwise.runtime.constraints.solver import ConstraintSet
+from leafwise.runtime.model.sampling import sample_configuration
 
 SQUARE = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
 

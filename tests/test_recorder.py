@@ -8,9 +8,9 @@ import sys
 import problems
 import pytest
 
-from leafwise.runtime.planner import Planner
-from leafwise.runtime.problem import PlannerSettings
-from leafwise.runtime.recorder import RerunRecorder
+from leafwise.runtime.recording.recorder import RerunRecorder
+from leafwise.runtime.search.problem import PlannerSettings
+from leafwise.runtime.search.rrt import Planner
 
 
 def record(path, settings: PlannerSettings):
@@ -59,6 +59,8 @@ def test_unsolved_run_still_records_the_search(tmp_path):
 
 
 def test_the_planner_does_not_import_rerun():
-    code = "import sys, leafwise.runtime.planner, leafwise.runtime.verify; print('rerun' in sys.modules)"
+    code = (
+        "import sys, leafwise.runtime.search.rrt, leafwise.runtime.plan.verify; print('rerun' in sys.modules)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"

@@ -17,7 +17,7 @@ from golden_util import assert_golden
 
 from leafwise.compiler.compile import compile_task
 from leafwise.compiler.errors import CompileError
-from leafwise.runtime.collision import CollisionChecker
+from leafwise.runtime.model.collision import CollisionChecker
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 LOCATED = re.compile(r"^\S+:\d+:\d+: error: ")

@@ -8,7 +8,7 @@ import pytest
 from problems import ROOT
 
 from leafwise.compiler.compile import compile_task
-from leafwise.runtime.sampling import sample_configuration
+from leafwise.runtime.model.sampling import sample_configuration
 
 SPECS = ["ur5_pick_place.task", "pr2_drawer.task", "humanoid_door.task", "box_in_drawer.task"]
 

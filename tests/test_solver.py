@@ -17,9 +17,9 @@ import pytest
 import scenes
 
 from leafwise.compiler.projectors import ProjectorFactory
-from leafwise.runtime.constraints import Kinematics
-from leafwise.runtime.sampling import sample_configuration
-from leafwise.runtime.solver import ConstraintSet, SolverSettings
+from leafwise.runtime.constraints.base import Kinematics
+from leafwise.runtime.constraints.solver import ConstraintSet, SolverSettings
+from leafwise.runtime.model.sampling import sample_configuration
 
 SAMPLES = 200
 NEAR_SIGMA = 0.05  # [rad or m] perturbation of a manifold configuration

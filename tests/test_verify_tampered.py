@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 
 from leafwise.compiler.compile import compile_task
-from leafwise.runtime.plan_file import plan_to_json
-from leafwise.runtime.planner import Planner
-from leafwise.runtime.verify import verify_plan
+from leafwise.runtime.plan.verify import verify_plan
+from leafwise.runtime.plan.writer import plan_to_json
+from leafwise.runtime.search.rrt import Planner
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 BOX = slice(6, 13)  # the box's free-flyer in ur5_pick_place: x, y, z, qx, qy, qz, qw

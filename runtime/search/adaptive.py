@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from .graph import ConstraintGraph
+from ..graph import ConstraintGraph
 
 FLOOR = 0.05  # [0, 1] share of the probability spread uniformly over a state's transitions
 KIND_MAX = 0.9  # [0, 1] most of a state's draws (before the floor) one kind of transition may take

@@ -10,14 +10,15 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from .constraints import Kinematics, LockedJoint
-from .plan_file import FORMAT, PlanFileError, check_format
-from .problem import Problem
-from .steering import CONTINUITY
-from .verify_joints import object_joints, unit_ranges
+from ..constraints.base import Kinematics
+from ..constraints.locked import LockedJoint
+from ..model.coordinates import object_joints, unit_ranges
+from ..search.problem import Problem
+from ..search.steering import CONTINUITY
 from .verify_report import Problems, VerifyReport
 from .verify_rest import Supports
 from .verify_task import TaskChecks, non_finite
+from .writer import FORMAT, PlanFileError, check_format
 
 LIMIT_TOL = 1e-6  # [rad or m] beyond a joint limit
 NORM_TOL = 1e-6  # on |quaternion| - 1 (and |(cos, sin)| - 1)

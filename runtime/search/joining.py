@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .graph import ConstraintGraph, Transition
+from ..graph import ConstraintGraph, Transition
 from .roadmap import Segment, Tree
 from .steering import Steering
 

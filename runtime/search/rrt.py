@@ -8,14 +8,14 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
+from ..graph import Transition
+from ..model.collision import CollisionChecker
+from ..model.sampling import canonical, quaternion_slices, sample_configuration
 from .adaptive import AdaptiveProbabilities
-from .collision import CollisionChecker
-from .graph import Transition
 from .joining import GOAL, START, TreeJoiner
 from .observer import Observer
 from .problem import PlannerSettings, Problem
 from .roadmap import Node, Segment, Tree
-from .sampling import canonical, quaternion_slices, sample_configuration
 from .shortcut import shortcut
 from .statistics import exploration_stats
 from .steering import Steering

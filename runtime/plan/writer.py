@@ -19,9 +19,10 @@ import numpy as np
 
 from leafwise.errors import PlanFileError
 
-from .atomic import write_text_atomic
-from .constraints import LockedJoint, PlacementComplement
-from .roadmap import Segment
+from ..atomic import write_text_atomic
+from ..constraints.complement import PlacementComplement
+from ..constraints.locked import LockedJoint
+from ..search.roadmap import Segment
 
 FORMAT = "leafwise.plan/2"
 OLD_FORMATS = ("leafwise.plan/1",)

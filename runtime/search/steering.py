@@ -7,11 +7,11 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
-from .collision import CollisionChecker
-from .constraints import Constraint, Kinematics
-from .graph import Edge, State
-from .sampling import canonical, quaternion_slices
-from .solver import ConstraintSet, SolverSettings
+from ..constraints.base import Constraint, Kinematics
+from ..constraints.solver import ConstraintSet, SolverSettings
+from ..graph import Edge, State
+from ..model.collision import CollisionChecker
+from ..model.sampling import canonical, quaternion_slices
 
 RESOLUTION = 0.04  # [rad or m] largest joint motion between two interpolated configurations
 CONTINUITY = 0.05  # [rad or m] largest joint motion allowed after projection (the plan file's density)

@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .graph import ConstraintGraph, State
-from .scene import Scene
+from ..graph import ConstraintGraph, State
+from ..model.scene import Scene
 
 
 @dataclass(frozen=True)

@@ -5,8 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .constraints import Kinematics, Placement
-from .problem import Problem
+from ..constraints.base import Kinematics
+from ..constraints.placement import Placement
+from ..search.problem import Problem
 
 REST_TOL = 1e-4  # [m or rad] height above the support, tilt, and distance outside the polygon
 

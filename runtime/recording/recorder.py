@@ -9,9 +9,10 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from .observer import Observer
-from .recording_graph import graph_view
-from .recording_shapes import (
+from ..search.observer import Observer
+from ..search.statistics import exploration_stats
+from .graph_view import graph_view
+from .shapes import (
     camera,
     end_effector,
     geometry_names,
@@ -20,8 +21,7 @@ from .recording_shapes import (
     mesh_arrays,
     rgba,
 )
-from .recording_text import summary_markdown
-from .statistics import exploration_stats
+from .summary import summary_markdown
 
 FLUSH_EVERY = 20  # iterations between two batches of tree nodes and metrics
 TREE_NAMES = ("start", "goal")
@@ -236,7 +236,7 @@ class RerunRecorder(Observer):
 
     def _log_trace(self, segments, starts: list[int], trace: np.ndarray) -> None:
         """The gripper's path, a strip per segment coloured by its main state; segment names on `plan/log`."""
-        from .plan_file import segment_state
+        from ..plan.writer import segment_state
 
         rr, rec = self.rr, self.rec
         ends = starts[1:] + [len(trace)]

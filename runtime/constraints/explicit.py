@@ -18,15 +18,12 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from .constraints import (
-    FLIP,
-    Constraint,
-    Kinematics,
-    LockedJoint,
-    Placement,
-    PlacementComplement,
-    RelativePose,
-)
+from .base import Constraint, Kinematics
+from .complement import PlacementComplement
+from .grasp import RelativePose
+from .locked import LockedJoint
+from .placement import Placement
+from .surface import FLIP
 
 
 @dataclass

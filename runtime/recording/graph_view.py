@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .recording_shapes import hashed_color
+from .shapes import hashed_color
 
 
 @dataclass(frozen=True)

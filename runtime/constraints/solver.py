@@ -11,9 +11,9 @@ import pinocchio as pin
 
 from leafwise.errors import ProjectionError, ProjectionFailure, SettingsError
 
-from .constraints import Constraint, Kinematics
+from ..model.sampling import canonical, quaternion_slices
+from .base import Constraint, Kinematics
 from .explicit import explicit_forms
-from .sampling import canonical, quaternion_slices
 
 
 @dataclass(frozen=True)
@@ -38,7 +38,7 @@ class SolverSettings:
 class ConstraintSet:
     """Constraints solved together; the right-hand side is one array per constraint.
 
-    With `explicit` (the default) the groups that fix a joint outright (runtime/explicit.py) are computed and
+    With `explicit` (the default) the groups that fix a joint outright (explicit.py) are computed and
     Newton runs on the rest only."""
 
     def __init__(

@@ -8,11 +8,11 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from .constraints import Kinematics
-from .plan_file import edge_keys, goal_keys
-from .problem import Problem
-from .solver import ConstraintSet
+from ..constraints.base import Kinematics
+from ..constraints.solver import ConstraintSet
+from ..search.problem import Problem
 from .verify_report import Problems
+from .writer import edge_keys, goal_keys
 
 START_TOL = 1e-6  # [rad or m] the first configuration's distance to the task's start
 GOAL_TOL = 1e-4  # [rad or m] the last configuration's distance to what the goal sets

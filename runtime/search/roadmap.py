@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .graph import Edge, State
+from ..graph import Edge, State
 
 
 @dataclass(frozen=True)

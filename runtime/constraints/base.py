@@ -1,0 +1,72 @@
+"""The constraint interface: f(q) of `dim` rows against a right-hand side, with its Jacobian on the tangent
+space, evaluated on a `Kinematics` shared by every constraint at one configuration."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Sequence
+
+import numpy as np
+import pinocchio as pin
+
+
+class Kinematics:
+    """Forward kinematics and frame Jacobians of one configuration, computed once for every constraint."""
+
+    def __init__(self, model: pin.Model):
+        self.model = model
+        self.data = model.createData()
+        self.q: np.ndarray | None = None
+        self._jacobians = False
+        self.memo: dict = {}
+
+    def update(self, q: np.ndarray, jacobians: bool) -> None:
+        if jacobians:
+            pin.computeJointJacobians(self.model, self.data, q)  # also forward kinematics
+        else:
+            pin.forwardKinematics(self.model, self.data, q)
+        pin.updateFramePlacements(self.model, self.data)
+        self.q, self._jacobians = q, jacobians
+        self.memo: dict = {}  # results shared by constraints at this configuration (a placement and its complement)
+
+    def placement(self, frame: int) -> pin.SE3:
+        return self.data.oMf[frame]
+
+    def local_jacobian(self, frame: int) -> np.ndarray:
+        """Body Jacobian (6, nv) of `frame`: [linear; angular] velocity in the frame itself."""
+        return pin.getFrameJacobian(self.model, self.data, frame, pin.LOCAL)
+
+
+class Constraint(ABC):
+    """f(q) of `dim` rows. Fixed constraints hold `rhs`; leaf-parameterised ones read it from a configuration."""
+
+    name: str
+    dim: int
+    leaf: bool = False
+    angular_rows: tuple[int, ...] = ()  # rows compared modulo 2*pi
+
+    def __init__(self, name: str, leaf: bool = False, rhs: Sequence[float] | None = None):
+        self.name = name
+        self.leaf = leaf
+        self.rhs = np.zeros(self.dim) if rhs is None else np.asarray(rhs, dtype=float)
+
+    @abstractmethod
+    def value(self, kin: Kinematics) -> np.ndarray:
+        """f(q), shape (dim,)."""
+
+    @abstractmethod
+    def jacobian(self, kin: Kinematics) -> np.ndarray:
+        """df/dq on the tangent space, shape (dim, nv)."""
+
+    def value_and_jacobian(self, kin: Kinematics) -> tuple[np.ndarray, np.ndarray]:
+        """Both at once; subclasses share the work between them."""
+        return self.value(kin), self.jacobian(kin)
+
+    def error(self, value: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        e = value - rhs
+        for r in self.angular_rows:
+            e[r] = (e[r] + np.pi) % (2 * np.pi) - np.pi
+        return e
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.name!r}{', leaf' if self.leaf else ''})"

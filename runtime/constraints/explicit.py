@@ -140,36 +140,43 @@ def grasp_offset(target: pin.SE3, rows: Sequence[np.ndarray], frame_offset: pin.
     return offset
 
 
-def _candidates(model: pin.Model, constraints: Sequence[Constraint]) -> list[ExplicitForm]:
-    """Every group that could be explicit, locked joints and placements first (their inputs rarely move)."""
-    out: list[ExplicitForm] = []
+def _joint_form(model: pin.Model, i, kind: str, joint: int, **kw) -> ExplicitForm:
+    """The form of constraints `i` (an index or a tuple of them) whose output is joint `joint`."""
+    j = model.joints[joint]
+    return ExplicitForm(
+        (i,) if isinstance(i, int) else i,
+        kind,
+        joint,
+        slice(j.idx_q, j.idx_q + j.nq),
+        slice(j.idx_v, j.idx_v + j.nv),
+        **kw,
+    )
 
-    def joint_form(i, kind, joint, **kw):
-        j = model.joints[joint]
-        return ExplicitForm(
-            (i,) if isinstance(i, int) else i,
-            kind,
-            joint,
-            slice(j.idx_q, j.idx_q + j.nq),
-            slice(j.idx_v, j.idx_v + j.nv),
-            **kw,
-        )
 
+def _locked_forms(model: pin.Model, constraints: Sequence[Constraint]) -> list[ExplicitForm]:
+    out = []
     for i, c in enumerate(constraints):
         if type(c) is LockedJoint:
             joint = next(k for k in range(1, model.njoints) if model.joints[k].idx_q == c.idx_q)
-            out.append(joint_form(i, "locked", joint))
+            out.append(_joint_form(model, i, "locked", joint))
+    return out
+
+
+def _placement_forms(model: pin.Model, constraints: Sequence[Constraint]) -> list[ExplicitForm]:
+    """A free object's root from its placement and complement on one surface (not one of its own)."""
     placements = {}
     for i, c in enumerate(constraints):
         if type(c) in (Placement, PlacementComplement):
             placements.setdefault((c.object_frame, c.surface_frame), {})[type(c)] = i
+    out = []
     for (obj_frame, surf_frame), found in placements.items():
         root = _free_root(model, obj_frame)
         if len(found) < 2 or root is None or model.frames[surf_frame].parentJoint == root:
             continue
         polygon = constraints[found[Placement]].polygon
         out.append(
-            joint_form(
+            _joint_form(
+                model,
                 (found[Placement], found[PlacementComplement]),
                 "pose",
                 root,
@@ -179,10 +186,17 @@ def _candidates(model: pin.Model, constraints: Sequence[Constraint]) -> list[Exp
                 valid=None if polygon is None else _on_polygon(polygon),
             )
         )
+    return out
+
+
+def _grasp_forms(model: pin.Model, constraints: Sequence[Constraint]) -> list[ExplicitForm]:
+    """A free object's root from relative poses on all six rows between one pair of frames (the object's
+    frame b, else a)."""
     grasps = {}
     for i, c in enumerate(constraints):
         if type(c) is RelativePose:
             grasps.setdefault((c.frame_a, c.frame_b, tuple(c.target_inv.homogeneous.ravel())), []).append(i)
+    out = []
     for (fa, fb, _), indices in grasps.items():
         rows = [constraints[i].rows for i in indices]
         if sorted(np.concatenate(rows).tolist()) != list(range(6)):
@@ -192,18 +206,24 @@ def _candidates(model: pin.Model, constraints: Sequence[Constraint]) -> list[Exp
             if root is None or model.frames[other].parentJoint == root:
                 continue
             target = constraints[indices[0]].target_inv.inverse()
+            offset = grasp_offset(target, rows, model.frames[object_frame].placement, object_is_b)
+            inputs = _support_inputs(model, other)
             out.append(
-                joint_form(
-                    tuple(indices),
-                    "pose",
-                    root,
-                    parent_frame=other,
-                    inputs=_support_inputs(model, other),
-                    offset=grasp_offset(target, rows, model.frames[object_frame].placement, object_is_b),
+                _joint_form(
+                    model, tuple(indices), "pose", root, parent_frame=other, inputs=inputs, offset=offset
                 )
             )
             break
     return out
+
+
+def _candidates(model: pin.Model, constraints: Sequence[Constraint]) -> list[ExplicitForm]:
+    """Every group that could be explicit, locked joints and placements first (their inputs rarely move)."""
+    return (
+        _locked_forms(model, constraints)
+        + _placement_forms(model, constraints)
+        + _grasp_forms(model, constraints)
+    )
 
 
 def explicit_forms(model: pin.Model, constraints: Sequence[Constraint]) -> list[ExplicitForm]:

@@ -12,7 +12,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from leafwise.runtime.plan.writer import FORMAT as PLAN_FORMAT
+from leafwise.runtime.plan.format import FORMAT as PLAN_FORMAT
 
 # this interpreter, not the `plan` script: a pyenv shim in front of it (a shell script) would add its
 # own start-up to every run's wall time, and might pick another Python

@@ -17,7 +17,8 @@ import sys
 from pathlib import Path
 
 from leafwise.compiler.compile import compile_task
-from leafwise.runtime.plan.writer import TIME_STATS, plan_to_json, write_plan
+from leafwise.runtime.plan.format import TIME_STATS
+from leafwise.runtime.plan.writer import plan_to_json, write_plan
 from leafwise.runtime.search.rrt import Planner
 
 REPO = Path(__file__).resolve().parents[1]

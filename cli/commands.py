@@ -121,8 +121,8 @@ def _task_of(args, data: dict) -> Path:
 
 
 def verify(args) -> int:
+    from leafwise.runtime.plan.reader import read_plan
     from leafwise.runtime.plan.verify import verify_plan
-    from leafwise.runtime.plan.writer import read_plan
 
     path = Path(args.plan)
     if not path.is_file():

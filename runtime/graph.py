@@ -64,6 +64,20 @@ class Edge:
     reverse: str | None = None  # the edge that runs the same motion backwards (goal tree, plan file)
 
     @property
+    def main_state(self) -> State:
+        """The main state whose constraints hold along the motion: the source if main, else the target if
+        main (a plan's segment says it; a recording colours the motion by it)."""
+        if not self.source.waypoint:
+            return self.source
+        return self.target if not self.target.waypoint else self.source
+
+    @property
+    def rests(self) -> tuple[tuple[int, int], ...]:
+        """(object frame, surface frame) of every object resting along the motion: it keeps its pose
+        relative to the surface, which moves when its support does (a box in a drawer)."""
+        return tuple(c.rest for c in self.path_constraints if c.rest is not None)
+
+    @property
     def target_constraints(self) -> tuple[Constraint, ...]:
         """Algorithm 6.1: the target state's constraints and the path's, without repeats."""
         seen, out = set(), []
@@ -107,6 +121,10 @@ class ConstraintGraph:
 
     def main_states(self) -> tuple[State, ...]:
         return tuple(s for s in self.states if not s.waypoint)
+
+    def locked_coordinates(self) -> tuple[slice, ...]:
+        """The configuration coordinates of the joints the task locks (kept at their start values)."""
+        return tuple(c.locked_q for c in self.global_constraints if c.locked_q is not None)
 
     def loop_edge(self, state: State) -> Edge | None:
         """The edge that stays in `state`'s leaf (transit or transfer), if any."""

@@ -8,8 +8,9 @@ import pytest
 from problems import ROOT
 
 from leafwise.compiler.compile import compile_task
-from leafwise.runtime.model.collision import CONTACT_DEPTH, CollisionChecker
+from leafwise.runtime.model.collision import CollisionChecker
 from leafwise.runtime.model.sampling import sample_configuration
+from leafwise.runtime.plan.format import CONTACT_DEPTH
 
 SPECS = ["ur5_pick_place.task", "pr2_drawer.task", "humanoid_door.task"]
 

@@ -12,8 +12,10 @@ import problems
 import pytest
 
 from leafwise.errors import PlanFileError
+from leafwise.runtime.plan.format import TIME_STATS
+from leafwise.runtime.plan.reader import read_plan
 from leafwise.runtime.plan.verify import verify_plan
-from leafwise.runtime.plan.writer import TIME_STATS, plan_to_json, read_plan, write_plan
+from leafwise.runtime.plan.writer import plan_to_json, write_plan
 from leafwise.runtime.search.rrt import Planner
 
 SEED = 1  # solves in ~0.3 s; its plan verifies (see the still-object drift note in verify.py's tests)

@@ -7,8 +7,9 @@ from pathlib import Path
 import pytest
 
 from leafwise.compiler.compile import compile_task
+from leafwise.runtime.plan.reader import read_plan
 from leafwise.runtime.plan.verify import verify_plan
-from leafwise.runtime.plan.writer import plan_to_json, read_plan, write_plan
+from leafwise.runtime.plan.writer import plan_to_json, write_plan
 from leafwise.runtime.search.rrt import Planner
 
 SPECS = sorted((Path(__file__).parent.parent / "specs").glob("*.task"))

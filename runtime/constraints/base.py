@@ -62,6 +62,18 @@ class Constraint(ABC):
         """Both at once; subclasses share the work between them."""
         return self.value(kin), self.jacobian(kin)
 
+    @property
+    def rest(self) -> tuple[int, int] | None:
+        """(object frame, surface frame) when the constraint keeps an object resting where it lies on a
+        surface (a placement's leaf), else None."""
+        return None
+
+    @property
+    def locked_q(self) -> slice | None:
+        """The configuration coordinates the constraint fixes for the whole task (a joint the task locks),
+        else None."""
+        return None
+
     def error(self, value: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         e = value - rhs
         for r in self.angular_rows:

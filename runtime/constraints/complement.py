@@ -17,6 +17,10 @@ class PlacementComplement(SurfaceRelative):
     def __init__(self, name: str, object_frame: int, surface_frame: int):
         super().__init__(name, object_frame, surface_frame, leaf=True)
 
+    @property
+    def rest(self) -> tuple[int, int]:
+        return self.object_frame, self.surface_frame
+
     def value(self, kin: Kinematics) -> np.ndarray:
         m = self._relative(kin)
         r = m.rotation

@@ -27,6 +27,10 @@ class LockedJoint(Constraint):
         super().__init__(name, leaf=leaf)
         self.nv = model.nv
 
+    @property
+    def locked_q(self) -> slice | None:
+        return None if self.leaf else slice(self.idx_q, self.idx_q + self.nq)
+
     def value(self, kin: Kinematics) -> np.ndarray:
         q = kin.q
         if self.nq == 2:

@@ -5,10 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
+from ..plan.format import CONTACT_DEPTH  # [m] the plan's bound, which `plan verify` checks too
 from .scene import Scene
-
-# [m] how deep two geometries allowed to touch may overlap (`plan verify` checks the same bound)
-CONTACT_DEPTH = 1e-3
 
 
 class CollisionChecker:

@@ -10,25 +10,17 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
+from leafwise.errors import PlanFileError
+
 from ..constraints.base import Kinematics
-from ..constraints.locked import LockedJoint
-from ..model.coordinates import object_joints, unit_ranges
+from ..model.coordinates import object_joints
 from ..search.problem import Problem
-from ..search.steering import CONTINUITY
+from .format import STILL_TOL, check_format
+from .verify_contacts import ContactChecks
+from .verify_coordinates import CoordinateChecks, finite
 from .verify_report import Problems, VerifyReport
 from .verify_rest import Supports
 from .verify_task import TaskChecks, non_finite
-from .writer import FORMAT, PlanFileError, check_format
-
-LIMIT_TOL = 1e-6  # [rad or m] beyond a joint limit
-NORM_TOL = 1e-6  # on |quaternion| - 1 (and |(cos, sin)| - 1)
-CONTINUITY_TOL = 1e-9  # [rad or m] on top of CONTINUITY between consecutive configurations
-JOIN_TOL = 1e-6  # [rad or m] between the last configuration of a segment and the first of the next
-STILL_TOL = 1e-6  # [rad or m] motion of an object nobody holds (tangent space: q and -q are equal)
-GRASP_TOL = 1e-3  # on log6 of the gripper-handle error, per unmasked row [m or rad]
-LOCKED_TOL = 1e-6  # [rad or m] a locked joint's drift from its start value
-PENETRATION = 1e-3  # [m] how deep two geometries allowed to touch (fingers and what they hold, an object
-#                     and its support) may overlap; geometries not allowed to touch may not overlap at all
 
 
 class _Verifier:
@@ -36,36 +28,14 @@ class _Verifier:
 
     def __init__(self, problem: Problem, problems: Problems):
         self.problem, self.problems = problem, problems
-        self.scene = problem.scene
-        self.model, self.geom = self.scene.model, self.scene.collision
+        self.model = problem.scene.model
         self.kin = Kinematics(self.model)
         self.task = TaskChecks(problem, problems)
         self.supports = Supports(problem)
-        self.units = unit_ranges(self.model)
-        self.objects = object_joints(self.scene)
-        self.v_joint = [""] * self.model.nv  # tangent index -> joint name
-        self.q_joint = [""] * self.model.nq  # configuration index -> joint name
-        for name, idx_q, nq, idx_v in self.scene.joints():
-            nv = self.model.joints[self.model.getJointId(name)].nv
-            self.v_joint[idx_v : idx_v + nv] = [name] * nv
-            self.q_joint[idx_q : idx_q + nq] = [name] * nq
-        self.pair_index = {}
-        for k, cp in enumerate(self.geom.collisionPairs):
-            a, b = self.geom.geometryObjects[cp.first].name, self.geom.geometryObjects[cp.second].name
-            self.pair_index[(a, b)] = self.pair_index[(b, a)] = k
-        self._geometry_datas: dict[frozenset, pin.GeometryData] = {}
-        self.locked = self._locked()
+        self.objects = object_joints(problem.scene)
         self.checked = {"segments": 0, "configurations": 0, "collision_checks": 0, "grasp_checks": 0}
-
-    def _locked(self) -> list[tuple[str, slice, np.ndarray]]:
-        """(name, configuration slice, value) of the joints the task locks, at their start values."""
-        out = []
-        for c in self.problem.graph.global_constraints:
-            if isinstance(c, LockedJoint) and not c.leaf:
-                name = next(n for n, iq, _, _ in self.scene.joints() if iq == c.idx_q)
-                where = slice(c.idx_q, c.idx_q + c.nq)
-                out.append((name, where, self.problem.q_start[where].copy()))
-        return out
+        self.coordinates = CoordinateChecks(problem, problems)
+        self.contacts = ContactChecks(problem.scene, self.kin, problems, self.checked)
 
     # -- the plan ------------------------------------------------------------------------------------------
     def segments(self, segments: list) -> None:
@@ -83,32 +53,32 @@ class _Verifier:
             if i == 0:
                 self.task.start(qs[0])
             if previous is not None:
-                self.join(i, previous, qs[0])
+                self.coordinates.join(i, previous, qs[0])
             edge = self.task.edge(i, seg)
             if edge is not None:
                 self.segment(i, edge, qs)
             previous = qs[-1]
-        if previous is not None and self._finite(previous):
+        if previous is not None and finite(previous):
             self.task.goal(previous)
 
     def segment(self, i: int, edge, qs: np.ndarray) -> None:
         where = f"segment {i} ({edge.name})"
-        gd = self.geometry_data(edge.allowed_contacts)
-        grasps = [self.grasp_frames(g) for g in edge.grasps]
+        gd = self.contacts.geometry_data(edge.allowed_contacts)
+        grasps = [self.contacts.grasp_frames(g) for g in edge.grasps]
         held = {g.object for g in edge.grasps}
         resting = [n for n in self.supports.objects() if n not in held]
         path = self.task.constraint_set(edge.path_constraints)
         rhs = None
         for k, q in enumerate(qs):
             at = f"{where} configuration {k}"
-            if not self.limits(at, q):
+            if not self.coordinates.limits(at, q):
                 continue  # FK on a non-finite or unnormalised configuration says nothing useful
             if k:
-                self.continuity(at, qs[k - 1], q)
+                self.coordinates.continuity(at, qs[k - 1], q)
             self.kin.update(q, jacobians=False)
-            self.collisions(at, gd)
-            self.grasps(at, grasps)
-            self.kept_locked(at, q)
+            self.contacts.collisions(at, gd)
+            self.contacts.grasps(at, grasps)
+            self.coordinates.kept_locked(at, q)
             for name in resting:
                 message = self.supports.unsupported(self.kin, name)
                 if message:
@@ -124,115 +94,10 @@ class _Verifier:
     def end_states(self, where: str, edge, qs: np.ndarray) -> None:
         """The motion leaves its source state's manifold and arrives on its target's."""
         for state, q, end in ((edge.source, qs[0], "first"), (edge.target, qs[-1], "last")):
-            if self._finite(q):
+            if finite(q):
                 cs = self.task.constraint_set(state.constraints)
                 at = f"{where} {end} configuration, state {state.name!r}"
                 self.task.rows("constraint", at, cs, q, cs.rhs_from(q))
-
-    def _finite(self, q: np.ndarray) -> bool:
-        return bool(np.all(np.isfinite(q)))
-
-    # -- per configuration ---------------------------------------------------------------------------------
-    def kept_locked(self, at: str, q: np.ndarray) -> None:
-        for name, where, value in self.locked:
-            if np.max(np.abs(q[where] - value)) > LOCKED_TOL:
-                self.problems.add(
-                    "locked", f"{at}: locked joint {name} at {q[where].tolist()}, not {value.tolist()}"
-                )
-
-    def limits(self, at: str, q: np.ndarray) -> bool:
-        if not np.all(np.isfinite(q)):
-            self.problems.add("limits", f"{at}: non-finite coordinates")
-            return False
-        ok = True
-        lo, hi = self.model.lowerPositionLimit, self.model.upperPositionLimit
-        for r in np.flatnonzero((q < lo - LIMIT_TOL) | (q > hi + LIMIT_TOL)):
-            self.problems.add(
-                "limits",
-                f"{at}: joint {self.q_joint[r]!r} coordinate {q[r]!r} outside [{lo[r]!r}, {hi[r]!r}]",
-            )
-            ok = False
-        for name, a, b in self.units:
-            norm = float(np.linalg.norm(q[a:b]))
-            if abs(norm - 1.0) > NORM_TOL:
-                self.problems.add("limits", f"{at}: joint {name!r} unit coordinates have norm {norm!r}")
-                ok = False
-        return ok
-
-    def continuity(self, at: str, q0: np.ndarray, q1: np.ndarray) -> None:
-        d = np.abs(pin.difference(self.model, q0, q1))  # (nv,)
-        r = int(np.argmax(d))
-        if d[r] > CONTINUITY + CONTINUITY_TOL:
-            self.problems.add(
-                "continuity",
-                f"{at}: joint {self.v_joint[r]!r} moves {float(d[r]):.4f} from the "
-                f"previous configuration (at most {CONTINUITY})",
-            )
-
-    def join(self, i: int, q_end: np.ndarray, q_start: np.ndarray) -> None:
-        if not (self._finite(q_end) and self._finite(q_start)):
-            return
-        d = np.abs(pin.difference(self.model, q_end, q_start))
-        if float(d.max()) > JOIN_TOL:
-            r = int(np.argmax(d))
-            self.problems.add(
-                "continuity",
-                f"segment {i} starts {float(d[r]):.3g} away from where segment "
-                f"{i - 1} ends (joint {self.v_joint[r]!r})",
-            )
-
-    def geometry_data(self, allowed: frozenset) -> pin.GeometryData:
-        """Every pair active: those allowed to touch collide only beyond PENETRATION, the others at any
-        overlap."""
-        gd = self._geometry_datas.get(allowed)
-        if gd is None:
-            gd = pin.GeometryData(self.geom)  # created once the pair list is final (DESIGN facts)
-            for k in range(len(self.geom.collisionPairs)):
-                gd.collisionRequests[k].security_margin = 0.0
-            for pair in allowed:
-                if pair in self.pair_index:
-                    gd.collisionRequests[self.pair_index[pair]].security_margin = -PENETRATION
-            self._geometry_datas[allowed] = gd
-        return gd
-
-    def collisions(self, at: str, gd: pin.GeometryData) -> None:
-        """Every colliding pair at the kinematics' configuration (frames already placed)."""
-        pin.updateGeometryPlacements(self.model, self.kin.data, self.geom, gd)
-        pin.computeCollisions(self.geom, gd, False)
-        self.checked["collision_checks"] += 1
-        for k, res in enumerate(gd.collisionResults):
-            if res.isCollision():
-                cp = self.geom.collisionPairs[k]
-                a, b = self.geom.geometryObjects[cp.first].name, self.geom.geometryObjects[cp.second].name
-                if gd.collisionRequests[k].security_margin < 0:
-                    self.problems.add(
-                        "penetration",
-                        f"{at}: {a!r} and {b!r} may touch but overlap by more than {PENETRATION} m",
-                    )
-                else:
-                    self.problems.add("collision", f"{at}: {a!r} and {b!r} collide")
-
-    def grasp_frames(self, grasp):
-        name = f"{grasp.gripper} grasps {grasp.handle}"
-        return (
-            name,
-            self.model.getFrameId(grasp.gripper_frame),
-            pin.XYZQUATToSE3(np.asarray(grasp.gripper_pose)),
-            self.model.getFrameId(grasp.handle_frame),
-            pin.XYZQUATToSE3(np.asarray(grasp.handle_pose)),
-            np.asarray(grasp.mask, dtype=bool),
-        )
-
-    def grasps(self, at: str, grasps: list) -> None:
-        data = self.kin.data
-        for name, gf, gp, hf, hp, mask in grasps:
-            error = pin.log6((data.oMf[gf] * gp).actInv(data.oMf[hf] * hp)).vector[mask]
-            self.checked["grasp_checks"] += 1
-            if error.size and float(np.max(np.abs(error))) > GRASP_TOL:
-                self.problems.add(
-                    "grasp",
-                    f"{at}: {name} is off by {float(np.max(np.abs(error))):.4g} (log6, at most {GRASP_TOL})",
-                )
 
     # -- per segment ---------------------------------------------------------------------------------------
     def still(self, where: str, held: set[str], qs: np.ndarray) -> None:
@@ -244,7 +109,7 @@ class _Verifier:
             if name not in held and name not in self.supports.by_object
             for j in joints
         ]
-        if not moving or not all(self._finite(q) for q in qs):
+        if not moving or not all(finite(q) for q in qs):
             return
         tangents = np.array([pin.difference(self.model, qs[0], q) for q in qs])  # (k, nv)
         for name, j in moving:
@@ -283,6 +148,3 @@ def verify_plan(data: dict, problem: Problem) -> VerifyReport:
         problems.add("format", "the plan says unsolved but has segments")
     verifier.segments(segments)
     return problems.report(verifier.checked)
-
-
-__all__ = ["FORMAT", "verify_plan"]

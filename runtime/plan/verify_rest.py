@@ -8,8 +8,7 @@ import numpy as np
 from ..constraints.base import Kinematics
 from ..constraints.placement import Placement
 from ..search.problem import Problem
-
-REST_TOL = 1e-4  # [m or rad] height above the support, tilt, and distance outside the polygon
+from .format import REST_TOL
 
 
 def _placements(problem: Problem):

@@ -11,12 +11,9 @@ import pinocchio as pin
 from ..constraints.base import Kinematics
 from ..constraints.solver import ConstraintSet
 from ..search.problem import Problem
+from .format import CONSTRAINT_TOL, GOAL_TOL, START_TOL
 from .verify_report import Problems
 from .writer import edge_keys, goal_keys
-
-START_TOL = 1e-6  # [rad or m] the first configuration's distance to the task's start
-GOAL_TOL = 1e-4  # [rad or m] the last configuration's distance to what the goal sets
-CONSTRAINT_TOL = 1e-4  # [m or rad] a state's or a path's constraint rows (the projector reaches 1e-5)
 
 
 def non_finite(value, where: str = "", out: list | None = None) -> list[str]:

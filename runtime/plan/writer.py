@@ -1,12 +1,5 @@
-"""The plan file `leafwise.plan/2`: build it from a PlanResult, write it atomically, read it back.
-
-Beyond DESIGN's keys, each segment carries `allowed_contacts`: the sorted [geometry_a, geometry_b] pairs
-its edge lets touch (fingers on the held object, an object on its table); `rests`, the objects resting
-along it and their supports; a joint the task locks has `locked` (its coordinates, kept all along).
-Version 2 adds `task_file` (the task's absolute path, which `plan verify` compiles to check the plan
-against), `start` (the task's start configuration) and `goal` (its state, configuration template and the
-coordinates left free). Version 1 files are refused with a message saying to plan again.
-"""
+"""Writing a plan: the plan file's content for a planner's result (the keys of format.py), written atomically
+(runtime/atomic.py) with containers indented and flat lists of numbers on one line."""
 
 from __future__ import annotations
 
@@ -17,18 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-from leafwise.errors import PlanFileError
-
 from ..atomic import write_text_atomic
-from ..constraints.complement import PlacementComplement
-from ..constraints.locked import LockedJoint
-from ..search.roadmap import Segment
-
-FORMAT = "leafwise.plan/2"
-OLD_FORMATS = ("leafwise.plan/1",)
-_HINT = "give a plan file written by `plan SPEC`"
-STATS_FIRST = ("planning_time_s", "iterations", "nodes", "leaves", "e_distri", "e_foliation")
-TIME_STATS = ("planning_time_s", "total_time_s")  # the only values that differ between identical runs
+from .format import FORMAT, STATS_FIRST, EdgeKeys, GoalKeys, JointKeys, PlanKeys, RestKeys, SegmentKeys
 
 
 def _jsonable(value):
@@ -53,29 +36,20 @@ def _stats(stats: dict) -> dict:
     return out
 
 
-def segment_state(segment: Segment) -> str:
-    """The main state whose constraints hold along the motion: the source if main, else the target if main."""
-    edge = segment.edge
-    if not edge.source.waypoint:
-        return edge.source.name
-    return edge.target.name if not edge.target.waypoint else edge.source.name
-
-
-def _rests(model, edge) -> list[dict]:
+def _rests(model, edge) -> list[RestKeys]:
     """Objects resting along the motion and the (URDF) frame of what supports them: such an object keeps
     its pose relative to that frame, which moves when the support does (a box in a drawer)."""
     out = []
-    for c in edge.path_constraints:
-        if isinstance(c, PlacementComplement):
-            obj = model.frames[c.object_frame].name.split("/")[0]
-            support = model.frames[model.frames[c.surface_frame].parentFrame].name
-            out.append({"object": obj, "support_frame": support})
+    for object_frame, surface_frame in edge.rests:
+        obj = model.frames[object_frame].name.split("/")[0]
+        support = model.frames[model.frames[surface_frame].parentFrame].name
+        out.append({"object": obj, "support_frame": support})
     return sorted(out, key=lambda r: r["object"])
 
 
-def _joints(scene, global_constraints, q_start) -> list[dict]:
+def _joints(scene, graph, q_start) -> list[JointKeys]:
     """[{name, nq}] in configuration order; a joint the task locks also has `locked`: its coordinates."""
-    locked = {c.idx_q for c in global_constraints if isinstance(c, LockedJoint) and not c.leaf}
+    locked = {where.start for where in graph.locked_coordinates()}
     out = []
     for name, iq, nq, _ in scene.joints():
         entry = {"name": name, "nq": int(nq)}
@@ -85,12 +59,12 @@ def _joints(scene, global_constraints, q_start) -> list[dict]:
     return out
 
 
-def edge_keys(model, edge) -> dict:
+def edge_keys(model, edge) -> EdgeKeys:
     """A segment's keys but its configurations: what the graph says of a motion along `edge`."""
     contacts = sorted(sorted(pair) for pair in edge.allowed_contacts)
     return {
         "edge": edge.name,
-        "state": segment_state(Segment(edge, np.zeros((0, model.nq)))),
+        "state": edge.main_state.name,
         "from": edge.source.name,
         "to": edge.target.name,
         "grasps": [g.to_json() for g in edge.grasps],
@@ -99,13 +73,13 @@ def edge_keys(model, edge) -> dict:
     }
 
 
-def _segment(model, segment: Segment) -> dict:
+def _segment(model, segment) -> SegmentKeys:
     out = edge_keys(model, segment.edge)
     out["configurations"] = [[float(v) for v in q] for q in segment.configurations]  # (k, nq)
     return out
 
 
-def goal_keys(goal) -> dict:
+def goal_keys(goal) -> GoalKeys:
     return {
         "state": goal.state.name,
         "configuration": [float(v) for v in goal.template],
@@ -118,7 +92,7 @@ def _task_file(task_path: str) -> str:
     return str(path.resolve()) if path.is_file() else task_path
 
 
-def plan_to_json(problem, result, task_path: str, task_text: str, seed: int) -> dict:
+def plan_to_json(problem, result, task_path: str, task_text: str, seed: int) -> PlanKeys:
     """The plan file's content for `result`, planned on `problem` from the task at `task_path`."""
     scene = problem.scene
     return {
@@ -133,7 +107,7 @@ def plan_to_json(problem, result, task_path: str, task_text: str, seed: int) -> 
             "models": [spec.to_json() for spec in scene.specs],
             "package_dirs": [str(d) for d in scene.package_dirs],
         },
-        "joints": _joints(scene, problem.graph.global_constraints, problem.q_start),
+        "joints": _joints(scene, problem.graph, problem.q_start),
         "start": [float(v) for v in problem.q_start],
         "goal": goal_keys(problem.goal),
         "segments": [_segment(scene.model, s) for s in result.segments],
@@ -158,27 +132,3 @@ def _dump(value, indent: int = 0) -> str:
 def write_plan(path, data: dict) -> None:
     """Write `data` to `path` atomically (runtime/atomic.py)."""
     write_text_atomic(path, _dump(_jsonable(data)) + "\n")
-
-
-def read_plan(path) -> dict:
-    """The plan at `path`; PlanFileError when it is not JSON or not `leafwise.plan/2`."""
-    try:
-        data = json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as err:
-        raise PlanFileError(f"{path}: cannot read a plan: {err}", None, _HINT) from err
-    check_format(data, str(path))
-    return data
-
-
-def check_format(data, where: str) -> None:
-    """PlanFileError unless `data` is a `leafwise.plan/2` plan (an older version says to plan again)."""
-    found = data.get("format") if isinstance(data, dict) else type(data).__name__
-    if found in OLD_FORMATS:
-        raise PlanFileError(
-            f"{where}: format {found!r} is from before {FORMAT!r}, which carries the task's start and "
-            "goal for `plan verify`: plan the task again",
-            None,
-            "plan the task again: `plan SPEC.task` writes the current format",
-        )
-    if found != FORMAT:
-        raise PlanFileError(f"{where}: format is {found!r}, expected {FORMAT!r}", None, _HINT)

@@ -236,12 +236,10 @@ class RerunRecorder(Observer):
 
     def _log_trace(self, segments, starts: list[int], trace: np.ndarray) -> None:
         """The gripper's path, a strip per segment coloured by its main state; segment names on `plan/log`."""
-        from ..plan.writer import segment_state
-
         rr, rec = self.rr, self.rec
         ends = starts[1:] + [len(trace)]
         strips = [trace[max(a - 1, 0) : b] for a, b in zip(starts, ends, strict=True)]
-        colors = [hashed_color(segment_state(seg), 0.75) for seg in segments]
+        colors = [hashed_color(seg.edge.main_state.name, 0.75) for seg in segments]
         rec.log("plan/trace", rr.LineStrips3D(strips, colors=colors, radii=TRACE_RADIUS), static=True)
         rec.log("plan/gripper", rr.Points3D.from_fields(radii=[0.012], colors=[(20, 20, 20)]), static=True)
         rec.reset_time()  # the segment names belong to plan_time only

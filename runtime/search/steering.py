@@ -12,9 +12,9 @@ from ..constraints.solver import ConstraintSet, SolverSettings
 from ..graph import Edge, State
 from ..model.collision import CollisionChecker
 from ..model.sampling import canonical, quaternion_slices
+from ..plan.format import DENSITY
 
-RESOLUTION = 0.04  # [rad or m] largest joint motion between two interpolated configurations
-CONTINUITY = 0.05  # [rad or m] largest joint motion allowed after projection (the plan file's density)
+RESOLUTION = 0.04  # [rad or m] largest joint motion between two interpolated configurations (< DENSITY)
 LEAF_DIGITS = 4  # leaf keys are right-hand sides rounded to 1e-4
 
 
@@ -52,7 +52,7 @@ class Steering:
         if rhs is None:
             rhs = cs.rhs_from(q0)
         steps = max(1, int(np.ceil(self.max_motion(q0, q1) / RESOLUTION)))
-        jumps = not cs.rigid  # a rigid set's steps are the interpolation's (< CONTINUITY): nothing to check
+        jumps = not cs.rigid  # a rigid set's steps are the interpolation's (< DENSITY): nothing to check
         project = cs.project_in_place if cs.dim else None
         free, allowed = self.checker.free, edge.allowed_contacts
         out = [q0]
@@ -67,7 +67,7 @@ class Steering:
                 q = q1
                 if not cs.satisfied(q, rhs):
                     break
-            if (jumps and self.max_motion(out[-1], q) > CONTINUITY) or not free(q, allowed):
+            if (jumps and self.max_motion(out[-1], q) > DENSITY) or not free(q, allowed):
                 break
             out.append(q)
         return np.array(out), len(out) == steps + 1

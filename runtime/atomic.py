@@ -1,6 +1,9 @@
 """Atomic file writes, the one way leafwise writes a file: a temporary file in the same folder, flushed to
 disk, then renamed over the target, so a reader sees the old file or the new one, never half of one.
-The file gets ordinary permissions (0666 less the umask), not the temporary file's 0600."""
+The file gets ordinary permissions (0666 less the umask), not the temporary file's 0600.
+
+`write_bytes_atomic` and `write_text_atomic` write content at once; a `PendingFile` is for a writer that
+streams into the temporary file itself (the Rerun recording) before `commit` moves it into place."""
 
 from __future__ import annotations
 
@@ -15,20 +18,41 @@ def _umask() -> int:
     return mask
 
 
+class PendingFile:
+    """`temporary`: a new empty file beside `path` (whose folder must exist) with ordinary permissions;
+    `commit()` renames it over `path`, `discard()` removes it."""
+
+    def __init__(self, path):
+        self.path = Path(path)
+        fd, tmp = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=".tmp", dir=self.path.parent)
+        os.close(fd)
+        self.temporary = Path(tmp)
+        try:
+            os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it 0600
+        except BaseException:
+            self.discard()
+            raise
+
+    def commit(self) -> None:
+        os.replace(self.temporary, self.path)
+
+    def discard(self) -> None:
+        self.temporary.unlink(missing_ok=True)
+
+
 def write_bytes_atomic(path, data: bytes) -> None:
     """Write `data` to `path` atomically (its folder created if needed)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    pending = PendingFile(path)
     try:
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it 0600
-        with os.fdopen(fd, "wb") as f:
+        with open(pending.temporary, "wb") as f:
             f.write(data)
             f.flush()
             os.fsync(f.fileno())
-        os.replace(tmp, path)
+        pending.commit()
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        pending.discard()
         raise
 
 

@@ -18,7 +18,7 @@ import numpy as np
 
 from leafwise.compiler.compile import compile_task
 from leafwise.compiler.errors import CompileError
-from leafwise.runtime.search.rrt import Planner
+from leafwise.runtime.search.rrt import ConstrainedRRT as Planner
 
 
 def compare(spec: str, seeds: range, time_limit: float) -> dict[str, np.ndarray]:

@@ -24,7 +24,7 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     from leafwise.compiler.compile import compile_task
     from leafwise.runtime.plan.writer import plan_to_json  # noqa: F401
-    from leafwise.runtime.search.rrt import Planner
+    from leafwise.runtime.search.rrt import ConstrainedRRT as Planner
 
     t1 = time.perf_counter()
     compiled = compile_task(task, visuals=False)  # as `plan run --no-rrd` (bench/runs.py's run) compiles it

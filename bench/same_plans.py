@@ -19,7 +19,7 @@ from pathlib import Path
 from leafwise.compiler.compile import compile_task
 from leafwise.runtime.plan.format import TIME_STATS
 from leafwise.runtime.plan.writer import plan_to_json, write_plan
-from leafwise.runtime.search.rrt import Planner
+from leafwise.runtime.search.rrt import ConstrainedRRT as Planner
 
 REPO = Path(__file__).resolve().parents[1]
 SPECS = sorted((REPO / "specs").glob("*.task")) + sorted((REPO / "bench" / "problems").glob("*.task"))

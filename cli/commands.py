@@ -25,7 +25,7 @@ def _default_out(spec: Path) -> Path:
 def run(args) -> int:
     from leafwise.runtime.plan.writer import plan_to_json, write_plan
     from leafwise.runtime.search.observer import Observers
-    from leafwise.runtime.search.rrt import Planner
+    from leafwise.runtime.search.rrt import ConstrainedRRT
 
     spec = _spec_path(args.spec)
     if args.time_limit is not None and args.time_limit <= 0:
@@ -51,7 +51,7 @@ def run(args) -> int:
         recorder = RerunRecorder(str(rrd), task=args.spec)
     progress = Progress() if sys.stderr.isatty() and not args.quiet else None
     settings = compiled.settings
-    result = Planner(compiled.problem, settings, Observers(recorder, progress)).solve()
+    result = ConstrainedRRT(compiled.problem, settings, Observers(recorder, progress)).solve()
     data = plan_to_json(compiled.problem, result, args.spec, compiled.resolved.text, settings.seed)
     write_plan(out, data)
     _say(args, _report(result, out, rrd))

@@ -88,7 +88,7 @@ def run_task(task: RunTask) -> dict:
     """Plan `task` and return its row; an exception becomes the row's error, never escapes."""
     try:
         from leafwise.compiler.variants import with_kind_weights
-        from leafwise.runtime.search.rrt import Planner
+        from leafwise.runtime.search.rrt import ConstrainedRRT as Planner
 
         compiled = _compiled(task.spec)
         if not task.adaptive:

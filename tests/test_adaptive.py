@@ -10,7 +10,7 @@ import pytest
 
 from leafwise.compiler.compile import compile_task
 from leafwise.runtime.search.adaptive import FLOOR, KIND_MAX, AdaptiveProbabilities
-from leafwise.runtime.search.rrt import Planner
+from leafwise.runtime.search.rrt import ConstrainedRRT
 
 SPECS = Path(__file__).parent.parent / "specs"
 
@@ -96,7 +96,7 @@ def test_the_planner_draws_grasps_far_above_their_prior_when_they_fail_far_more_
     shares = []
     for seed in range(1, 7):
         settings = compiled.with_settings(seed=seed, adaptive=True, time_limit=60.0, shortcut_iterations=0)
-        result = Planner(settings.problem, settings.settings).solve()
+        result = ConstrainedRRT(settings.problem, settings.settings).solve()
         assert result.solved
         learned = result.stats["adaptive_probabilities"]
         assert set(learned) == set(compiled.problem.graph.transitions)

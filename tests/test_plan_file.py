@@ -16,7 +16,7 @@ from leafwise.runtime.plan.format import TIME_STATS
 from leafwise.runtime.plan.reader import read_plan
 from leafwise.runtime.plan.verify import verify_plan
 from leafwise.runtime.plan.writer import plan_to_json, write_plan
-from leafwise.runtime.search.rrt import Planner
+from leafwise.runtime.search.rrt import ConstrainedRRT
 
 SEED = 1  # solves in ~0.3 s; its plan verifies (see the still-object drift note in verify.py's tests)
 ARM = slice(0, 6)  # the UR5's coordinates in the test problem
@@ -34,7 +34,7 @@ def check(data: dict):
 
 
 def plan(seed: int = SEED) -> dict:
-    result = Planner(problem(), problems.settings(seed)).solve()
+    result = ConstrainedRRT(problem(), problems.settings(seed)).solve()
     assert result.solved, "the test problem must be solved within its budget"
     return plan_to_json(problem(), result, problems.TASK_PATH, problems.TASK_TEXT, seed)
 

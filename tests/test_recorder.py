@@ -10,11 +10,11 @@ import pytest
 
 from leafwise.runtime.recording.recorder import RerunRecorder
 from leafwise.runtime.search.problem import PlannerSettings
-from leafwise.runtime.search.rrt import Planner
+from leafwise.runtime.search.rrt import ConstrainedRRT
 
 
 def record(path, settings: PlannerSettings):
-    result = Planner(
+    result = ConstrainedRRT(
         problems.ur5_box_table(), settings, RerunRecorder(str(path), task=problems.TASK_PATH)
     ).solve()
     from rerun.chunk import RrdReader

@@ -10,7 +10,7 @@ from leafwise.compiler.compile import compile_task
 from leafwise.runtime.plan.reader import read_plan
 from leafwise.runtime.plan.verify import verify_plan
 from leafwise.runtime.plan.writer import plan_to_json, write_plan
-from leafwise.runtime.search.rrt import Planner
+from leafwise.runtime.search.rrt import ConstrainedRRT
 
 SPECS = sorted((Path(__file__).parent.parent / "specs").glob("*.task"))
 
@@ -22,7 +22,7 @@ def test_there_are_specs_to_check():
 @pytest.mark.parametrize("spec", SPECS, ids=lambda p: p.stem)
 def test_spec_plans_and_verifies(spec: Path, tmp_path: Path):
     compiled = compile_task(str(spec)).with_settings(time_limit=90.0, seed=1)
-    result = Planner(compiled.problem, compiled.settings).solve()
+    result = ConstrainedRRT(compiled.problem, compiled.settings).solve()
     assert result.solved, result.stats
     out = tmp_path / "plan.json"
     write_plan(out, plan_to_json(compiled.problem, result, str(spec), compiled.resolved.text, 1))
@@ -34,7 +34,7 @@ def test_spec_plans_and_verifies(spec: Path, tmp_path: Path):
 def test_same_seed_gives_the_same_search(spec: Path):
     """An iteration budget (not a time one) makes two runs comparable: same trees, same segments."""
     compiled = compile_task(str(spec)).with_settings(time_limit=600.0, max_iterations=12, seed=2)
-    runs = [Planner(compiled.problem, compiled.settings).solve() for _ in range(2)]
+    runs = [ConstrainedRRT(compiled.problem, compiled.settings).solve() for _ in range(2)]
     assert runs[0].stats["nodes_per_state"] == runs[1].stats["nodes_per_state"]
     for tree_a, tree_b in zip(runs[0].trees, runs[1].trees, strict=True):
         assert [n.q.tolist() for n in tree_a.nodes] == [n.q.tolist() for n in tree_b.nodes]

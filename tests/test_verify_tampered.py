@@ -13,7 +13,7 @@ import pytest
 from leafwise.compiler.compile import compile_task
 from leafwise.runtime.plan.verify import verify_plan
 from leafwise.runtime.plan.writer import plan_to_json
-from leafwise.runtime.search.rrt import Planner
+from leafwise.runtime.search.rrt import ConstrainedRRT
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 BOX = slice(6, 13)  # the box's free-flyer in ur5_pick_place: x, y, z, qx, qy, qz, qw
@@ -23,7 +23,7 @@ def _plan(name: str, seed: int):
     compiled = compile_task(str(SPECS / f"{name}.task"), visuals=False).with_settings(
         seed=seed, time_limit=60.0
     )
-    result = Planner(compiled.problem, compiled.settings).solve()
+    result = ConstrainedRRT(compiled.problem, compiled.settings).solve()
     assert result.solved
     data = plan_to_json(compiled.problem, result, str(SPECS / f"{name}.task"), compiled.resolved.text, seed)
     return compiled.problem, data

@@ -14,7 +14,9 @@ PSEUDO = 0.5  # rates are (hits + PSEUDO) / (tries + 2 PSEUDO), the Krichevsky-T
 
 
 class AdaptiveProbabilities:
-    """The compiled probabilities say how a tree's growth out of a state should divide among the kinds of
+    """A TransitionPolicy (policy.py) that learns, per state, which transitions pay off.
+
+    The compiled probabilities say how a tree's growth out of a state should divide among the kinds of
     transitions (transit against grasps, transfer against releases). A kind whose extensions rarely reach
     their target (a grasp from a random arm: one in 5-25 on the thesis' problems) would get a far smaller
     share of the growth than the spec asks, so each kind is drawn in proportion to its prior divided by its
@@ -80,6 +82,10 @@ class AdaptiveProbabilities:
         if reached:
             self.successes[state][index] += 1.0
             self.rewards[state][index] += 1.0 / math.sqrt(1.0 + crowd)
+
+    def stats(self) -> dict:
+        """`adaptive_probabilities`: the probabilities learnt (the plan file's stats)."""
+        return {"adaptive_probabilities": self.snapshot()}
 
     def snapshot(self) -> dict[str, dict[str, float]]:
         """The current probabilities by state and transition name (for the plan file's stats)."""

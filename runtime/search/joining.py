@@ -6,10 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..graph import ConstraintGraph, Transition
-from .roadmap import Segment, Tree
+from .roadmap import GOAL, START, Segment, Tree
 from .steering import Steering
-
-START, GOAL = 0, 1
 
 
 class TreeJoiner:

@@ -1,4 +1,4 @@
-"""What the planner is asked: a compiled graph on a scene, a start configuration and a goal."""
+"""What the planner is asked: a compiled graph on a scene, a start configuration and a goal; and how."""
 
 from __future__ import annotations
 
@@ -12,6 +12,15 @@ from ..model.scene import Scene
 
 @dataclass(frozen=True)
 class PlannerSettings:
+    """How to plan.
+
+    `seed`: the random generator's seed (the same seed, the same plan); `time_limit` [s] and
+    `max_iterations`: the search's budget, whichever ends first; `step` [rad or m]: the longest extension
+    inside a leaf (along a loop edge); `goal_samples`: goal configurations drawn at first when the goal
+    leaves the robot free; `shortcut_iterations`: random shortcuts tried on each run of the solution inside
+    one leaf; `adaptive`: learn the transition probabilities from what extensions achieve (adaptive.py)
+    instead of keeping the graph's."""
+
     seed: int = 0
     time_limit: float = 60.0  # [s]
     max_iterations: int = 1_000_000
@@ -23,7 +32,10 @@ class PlannerSettings:
 
 @dataclass(frozen=True)
 class Goal:
-    """Goal configurations: `template` with the coordinates in `free` (bool, (nq,)) drawn at random."""
+    """Goal configurations: `template` with the coordinates in `free` (bool, (nq,)) drawn at random.
+
+    `state`: the state a goal configuration is in (its leaf read from the template); `template` (nq,): the
+    coordinates the goal sets (and a start for the free ones); `free` (nq,) bool: the coordinates left free."""
 
     state: State
     template: np.ndarray  # (nq,)
@@ -36,6 +48,12 @@ class Goal:
 
 @dataclass(frozen=True, eq=False)
 class Problem:
+    """One planning problem.
+
+    `scene`: the composite model; `graph`: the constraint graph compiled for it; `q_start` (nq,): the start
+    configuration, in `start_state`; `goal`: the goal configurations; `weights` (nq,): per configuration
+    coordinate, its scale in the trees' nearest-neighbour distance."""
+
     scene: Scene
     graph: ConstraintGraph
     q_start: np.ndarray

@@ -8,6 +8,8 @@ import numpy as np
 
 from ..graph import Edge, State
 
+START, GOAL = 0, 1  # the trees' indices: grown from the start, grown from the goal
+
 
 @dataclass(frozen=True)
 class Segment:

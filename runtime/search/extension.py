@@ -1,0 +1,113 @@
+"""Extending a tree along a transition (Algorithm 4.2 edge after edge): each edge's target projected from
+where projection starts, the path steered to it, what a blocked first edge made inside its source leaf kept."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from ..graph import ConstraintGraph, Edge, Transition
+from ..model.sampling import canonical
+from ..model.scene import Scene
+from .forest import Forest
+from .roadmap import Segment, Tree
+from .steering import Steering
+
+
+class ProjectionStart:
+    """Where projection starts: q_rand, but objects where q_near has them, and a free-flying robot base (a
+    humanoid) at q_near's height and tilt, turned about the vertical by q_rand's heading."""
+
+    def __init__(self, scene: Scene):
+        # objects move only when held: projections start from q_near's object coordinates
+        self.object_mask = np.zeros(scene.model.nq, dtype=bool)
+        for name, iq, nq, _ in scene.joints():
+            if scene.owner_kind(name) == "object":
+                self.object_mask[iq : iq + nq] = True
+        self.robot_roots = [
+            scene.model.joints[scene.joint_id(f"{s.prefix}root_joint")].idx_q
+            for s in scene.specs
+            if s.kind == "robot" and s.root_joint == "freeflyer"
+        ]
+
+    def __call__(self, q_near: np.ndarray, q_rand: np.ndarray) -> np.ndarray:
+        start = np.where(self.object_mask, q_near, q_rand)
+        for iq in self.robot_roots:
+            near = pin.XYZQUATToSE3(q_near[iq : iq + 7])
+            rand = pin.XYZQUATToSE3(q_rand[iq : iq + 7])
+            turn = np.arctan2(rand.rotation[1, 0], rand.rotation[0, 0]) - np.arctan2(
+                near.rotation[1, 0], near.rotation[0, 0]
+            )
+            pose = pin.SE3(
+                pin.utils.rotate("z", turn) @ near.rotation,
+                np.array([rand.translation[0], rand.translation[1], near.translation[2]]),
+            )
+            start[iq : iq + 7] = canonical(pin.SE3ToXYZQUAT(pose), [slice(3, 7)])
+        return start
+
+
+class Extender:
+    """`extend(tree, near, transition, q_rand)`: the index of the node added, or None."""
+
+    def __init__(
+        self,
+        graph: ConstraintGraph,
+        step: float,
+        steer: Steering,
+        start: ProjectionStart,
+        forest: Forest,
+        counters: dict,
+    ):
+        """`step` [rad or m]: the longest extension inside a leaf; `counters` of extensions and failures."""
+        self.graph, self.step, self.steer, self.start = graph, step, steer, start
+        self.forest, self.counters = forest, counters
+
+    def extend(self, tree: Tree, near: int, transition: Transition, q_rand: np.ndarray) -> int | None:
+        self.counters["extensions"] += 1
+        node = tree.nodes[near]
+        q_prev, segments = node.q, []
+        start = self.start(node.q, q_rand)
+        for k, edge in enumerate(transition.edges):
+            cs = self.steer.constraint_set(edge.target_constraints)
+            q_target = cs.project(start if k == 0 else q_prev, cs.rhs_from(q_prev))
+            if q_target is None:
+                self.counters["projection_failures"] += 1
+                return None
+            loop = edge.source is edge.target
+            if loop and self.steer.max_motion(q_prev, q_target) > self.step:
+                q_target = self._towards(q_prev, q_target, edge)
+                if q_target is None:
+                    return None
+            configs, complete = self.steer.path(q_prev, q_target, edge)
+            if not complete:
+                if k == 0 and len(configs) > 1 and self._stays_in_source(edge):  # partial progress
+                    segment = self._in_leaf(edge, configs)
+                    return self.forest.add(tree, near, configs[-1], edge.source, [segment])
+                self.counters["extension_failures"] += 1
+                return None
+            segments.append(Segment(edge, configs))
+            q_prev = q_target
+        return self.forest.add(tree, near, q_prev, transition.target, segments)
+
+    @staticmethod
+    def _stays_in_source(edge: Edge) -> bool:
+        """An edge whose path keeps all of its source state's constraints: a motion cut short along it is a
+        node of the source state (not so for a release that lets go of the handle from the first step)."""
+        kept = {id(c) for c in edge.path_constraints}
+        return all(id(c) in kept for c in edge.source.constraints + edge.source.leaf_constraints)
+
+    def _in_leaf(self, edge: Edge, configs: np.ndarray) -> Segment:
+        """A motion that did not leave its source state, labelled with that state's loop edge when it keeps
+        the same constraints."""
+        loop = self.graph.loop_edge(edge.source)
+        if loop is not None and {id(c) for c in loop.path_constraints} == {
+            id(c) for c in edge.path_constraints
+        }:
+            edge = loop
+        return Segment(edge, configs)
+
+    def _towards(self, q0: np.ndarray, q1: np.ndarray, edge: Edge):
+        """The point at `step` from q0 towards q1, projected back on the edge's path constraints."""
+        t = self.step / self.steer.max_motion(q0, q1)
+        cs = self.steer.constraint_set(edge.path_constraints)
+        return cs.project(pin.interpolate(self.steer.model, q0, q1, t), cs.rhs_from(q0))

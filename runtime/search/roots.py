@@ -1,0 +1,85 @@
+"""The goal tree's roots: the goal's configuration when it sets every coordinate; otherwise the robot where it
+starts (when that is valid at the goal) and configurations drawn, more while the search stalls."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..model.collision import CollisionChecker
+from ..model.sampling import sample_configuration
+from .extension import ProjectionStart
+from .forest import Forest
+from .joining import TreeJoiner
+from .problem import Goal
+from .roadmap import GOAL
+from .steering import Steering
+
+MORE_EVERY = 50  # [iterations] between two goal configurations drawn while the search goes on
+TRIES_PER_SAMPLE = 200  # draws allowed per goal configuration asked for
+
+
+class GoalRoots:
+    """Adds the goal tree's roots and joins them to the start tree."""
+
+    def __init__(
+        self,
+        goal: Goal,
+        samples: int,
+        steer: Steering,
+        checker: CollisionChecker,
+        rng: np.random.Generator,
+        start: ProjectionStart,
+        forest: Forest,
+        joiner: TreeJoiner,
+    ):
+        """`samples`: the goal configurations drawn at first when the goal leaves coordinates free."""
+        self.goal, self.samples, self.steer, self.checker, self.rng = goal, samples, steer, checker, rng
+        self.start, self.forest, self.joiner = start, forest, joiner
+        self.tree = forest.trees[GOAL]
+
+    def add(self) -> None:
+        """The template when it is complete; otherwise the robot where it starts (when that is valid at the
+        goal: the robot comes back), then `samples` drawn ones."""
+        goal = self.goal
+        if goal.fully_specified:
+            self.forest.add_root(GOAL, goal.template.copy(), goal.state)
+            return
+        self._root(goal.template.copy())
+        added = 0
+        for _ in range(TRIES_PER_SAMPLE * self.samples):
+            if added == self.samples:
+                return
+            added += self._root(self._sample())
+
+    def connect(self):
+        """Join each root to the start tree: (start node, goal node, segments) of the first that joins."""
+        for j in range(len(self.tree.nodes)):
+            found = self.joiner.connect(self.tree, j)
+            if found:
+                return found
+        return None
+
+    def more(self, iteration: int):
+        """A search that stalls may hold unlucky goal configurations: draw another every MORE_EVERY
+        iterations and join it."""
+        if self.goal.fully_specified or iteration % MORE_EVERY:
+            return None
+        if self._root(self._sample()):
+            return self.joiner.connect(self.tree, len(self.tree.nodes) - 1)
+        return None
+
+    def _sample(self) -> np.ndarray:
+        """The goal template with its free coordinates drawn (a robot base turned, not tumbled)."""
+        goal = self.goal
+        q = np.where(goal.free, sample_configuration(self.steer.model, self.rng), goal.template)
+        return np.where(goal.free, self.start(goal.template, q), q)
+
+    def _root(self, q: np.ndarray) -> bool:
+        """Project q on the goal state (its leaf read from the template) and add it if collision-free."""
+        goal = self.goal
+        cs = self.steer.constraint_set(goal.state.constraints + goal.state.leaf_constraints)
+        q = cs.project(q, cs.rhs_from(goal.template))
+        if q is None or not self.checker.free(q, goal.state.allowed_contacts):
+            return False
+        self.forest.add_root(GOAL, q, goal.state)
+        return True

@@ -6,7 +6,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .graph import Edge, State
+from ..graph import Edge, State
+
+START, GOAL = 0, 1  # the trees' indices: grown from the start, grown from the goal
 
 
 @dataclass(frozen=True)

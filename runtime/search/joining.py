@@ -5,11 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .graph import ConstraintGraph, Transition
-from .roadmap import Segment, Tree
+from ..graph import ConstraintGraph, Transition
+from .roadmap import GOAL, START, Segment, Tree
 from .steering import Steering
-
-START, GOAL = 0, 1
 
 
 class TreeJoiner:

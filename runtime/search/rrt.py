@@ -1,0 +1,144 @@
+"""The constrained RRT through the constraint graph (Algorithm 6.2 with the extension of Algorithm 4.2): the
+search loop, one Planner (planner.py). Its parts: the trees (forest.py), extension (extension.py), the goal's
+roots (roots.py), joining (joining.py), the transition policy (policy.py) and the solution (solution.py)."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ..graph import Transition
+from ..model.collision import CollisionChecker
+from ..model.sampling import sample_configuration
+from .extension import Extender, ProjectionStart
+from .forest import Forest
+from .joining import TreeJoiner
+from .observer import Observer
+from .planner import PlanResult
+from .policy import transition_policy
+from .problem import PlannerSettings, Problem
+from .roadmap import START, Segment, Tree
+from .roots import GoalRoots
+from .solution import solution
+from .statistics import exploration_stats
+from .steering import Steering
+
+
+class ConstrainedRRT:
+    """Grows a tree from the start and one from the goal, per state, along transitions drawn by the policy."""
+
+    def __init__(self, problem: Problem, settings: PlannerSettings, observer: Observer | None = None):
+        self.problem = problem
+        self.settings = settings
+        self.observer = observer or Observer()
+        self.rng = np.random.default_rng(settings.seed)
+        self.model = problem.scene.model
+        self.checker = CollisionChecker(problem.scene)
+        self.steer = Steering(self.model, self.checker)
+        self.forest = Forest(problem.weights, self.steer, self.observer)
+        self.trees = self.forest.trees
+        self.policy = transition_policy(problem.graph, settings.adaptive)
+        self.counters = {
+            "extensions": 0,
+            "extension_failures": 0,
+            "projection_failures": 0,
+            "connections": 0,
+            "join_progress": 0,
+        }
+        self.joiner = TreeJoiner(problem.graph, self.steer, self.trees, self.counters, self._grow_start)
+        start = ProjectionStart(problem.scene)
+        self.extender = Extender(problem.graph, settings.step, self.steer, start, self.forest, self.counters)
+        self.goal_roots = GoalRoots(
+            problem.goal,
+            settings.goal_samples,
+            self.steer,
+            self.checker,
+            self.rng,
+            start,
+            self.forest,
+            self.joiner,
+        )
+        self._prepare()
+
+    def _prepare(self) -> None:
+        """Build every edge's and state's constraint set and every broadphase before the search, as HPP's
+        graph initialize builds its solvers: solve() then times the search alone."""
+        graph = self.problem.graph
+        for edge in graph.edges:
+            for constraints in (edge.path_constraints, edge.target_constraints):
+                self.steer.constraint_set(constraints)
+            self.checker.prepare(edge.allowed_contacts)
+        for state in graph.states:
+            self.steer.constraint_set(state.leaf_constraints)
+            self.steer.constraint_set(state.constraints + state.leaf_constraints)
+            self.checker.prepare(state.allowed_contacts)
+
+    # -- the loop ----------------------------------------------------------------------------------------
+    def solve(self) -> PlanResult:
+        self.observer.on_start(self.problem)
+        t0 = time.perf_counter()
+        self.forest.add_root(START, self.problem.q_start, self.problem.start_state)
+        self.goal_roots.add()
+        found = self.goal_roots.connect()
+        iteration = 0
+        while found is None and iteration < self.settings.max_iterations:
+            if time.perf_counter() - t0 > self.settings.time_limit:
+                break
+            iteration += 1
+            found = self._one_step(iteration) or self.goal_roots.more(iteration)
+            self.observer.on_iteration(iteration, self.trees)
+        planning_time = time.perf_counter() - t0
+        segments = []
+        if found:
+            graph, iterations = self.problem.graph, self.settings.shortcut_iterations
+            segments = solution(self.trees, graph, found, self.steer, self.rng, iterations)
+        stats = exploration_stats(self.trees)
+        stats.update(self.policy.stats())
+        stats.update(
+            self.counters,
+            planning_time_s=planning_time,
+            iterations=iteration,
+            total_time_s=time.perf_counter() - t0,
+            collision_checks=self.checker.checks,
+        )
+        result = PlanResult(found is not None, segments, stats, self.trees)
+        self.observer.on_finish(result)
+        return result
+
+    def _one_step(self, iteration: int):
+        """Both trees extend towards one q_rand, and from a state both reach they draw the same transition:
+        a motion whose end depends on q_rand alone (a box put down wherever the arm is) then ends in the
+        same leaf in both trees, the bridge their join needs (common random numbers; each tree alone
+        still draws by the state's probabilities)."""
+        q_rand = sample_configuration(self.model, self.rng)
+        drawn: dict[str, int] = {}
+        for tree in self.trees:
+            for state_name in tree.states():
+                near = tree.nearest(state_name, q_rand)
+                transitions = self.problem.graph.transitions[state_name]
+                if state_name not in drawn:
+                    p = self.policy.probabilities(state_name)
+                    drawn[state_name] = self.rng.choice(len(transitions), p=p)
+                k = drawn[state_name]
+                new = self.extender.extend(tree, near, transitions[k], q_rand)
+                self._record(tree, state_name, k, transitions[k], new)
+                if new is not None:
+                    self.observer.on_extend(iteration, tree, new)
+                    found = self.joiner.connect(tree, new)
+                    if found:
+                        return found
+        return None
+
+    def _record(self, tree: Tree, state_name: str, k: int, transition: Transition, new: int | None) -> None:
+        """Tell the policy what extending along transition k out of `state_name` achieved."""
+        node = tree.nodes[new] if new is not None else None
+        reached = node is not None and node.state is transition.target
+        crowd = self.forest.crowd(tree, node.leaf_id) if reached else 0
+        self.policy.record(state_name, k, reached, crowd)
+
+    def _grow_start(self, parent: int, segment: Segment) -> None:
+        """What a failed join made inside a leaf of the start tree, kept as a node (see TreeJoiner)."""
+        tree = self.trees[START]
+        self.counters["join_progress"] += 1
+        self.forest.add(tree, parent, segment.configurations[-1], tree.nodes[parent].state, [segment])

@@ -43,7 +43,8 @@ def main(argv: list[str] | None = None) -> int:
             for key in TIME_STATS:
                 data["stats"].pop(key, None)
             data.pop("task_file", None)
-            data = json.loads(json.dumps(data).replace(str(REPO), "<repo>"))  # work trees differ in paths
+            text = json.dumps(data).replace(str(REPO), "<repo>").replace(sys.prefix, "<prefix>")
+            data = json.loads(text)  # work trees and environments differ in paths, not in plans
             write_plan(args.out / f"{spec.stem}.{seed}.json", data)
             late = result.stats["planning_time_s"] >= args.time_limit
             print(f"{spec.stem} seed {seed}: solved {result.solved}{' (time limit!)' if late else ''}")

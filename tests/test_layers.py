@@ -21,13 +21,22 @@ ALLOWED = {
     "leafwise.grammar": {"leafwise.errors"},
     "leafwise.runtime": {"leafwise.errors"},
     "leafwise.compiler": {"leafwise.errors", "leafwise.grammar", "leafwise.runtime"},
-    "leafwise.cli": {"leafwise.errors", "leafwise.grammar", "leafwise.runtime", "leafwise.compiler"},
+    "leafwise.api": {"leafwise.errors", "leafwise.grammar", "leafwise.runtime", "leafwise.compiler"},
+    "leafwise.cli": {
+        "leafwise.errors",
+        "leafwise.grammar",
+        "leafwise.runtime",
+        "leafwise.compiler",
+        "leafwise.api",
+    },
+    "leafwise.__init__": {"leafwise.errors", "leafwise.api"},  # the API's names, loaded on first use
 }
 
 
 def _modules():
     """(the package a module is in, its path) for every module of the library."""
-    yield "leafwise", ROOT / "leafwise" / "errors.py"
+    for name in ("errors", "api", "__init__"):
+        yield "leafwise", ROOT / "leafwise" / f"{name}.py"
     for folder, package in PACKAGE.items():
         for path in sorted((ROOT / folder).rglob("*.py")):
             yield ".".join([package, *path.relative_to(ROOT / folder).parts[:-1]]), path
@@ -47,7 +56,9 @@ def _imports(package: str, text: str, prefix: str = "leafwise") -> set[str]:
                 out.add(".".join(base + ([node.module] if node.module else [])))
             else:
                 out.add(node.module or "")
-    return {m for m in out if m.startswith(prefix)}
+            if node.module == prefix:  # `from leafwise import api`: the module named
+                out |= {f"{prefix}.{a.name}" for a in node.names}
+    return {m for m in out if m.startswith(prefix) and m != prefix}
 
 
 def _layer(module: str) -> str:
@@ -56,7 +67,7 @@ def _layer(module: str) -> str:
 
 @pytest.mark.parametrize("package, path", list(_modules()), ids=lambda v: getattr(v, "name", v))
 def test_a_module_imports_only_the_layers_below_it(package, path):
-    own = "leafwise.errors" if package == "leafwise" else _layer(package)
+    own = f"leafwise.{path.stem}" if package == "leafwise" else _layer(package)
     for module in _imports(package, path.read_text(encoding="utf-8")):
         layer = _layer(module)
         assert layer == own or layer in ALLOWED[own], f"{path.relative_to(ROOT)} imports {module}"

@@ -1,4 +1,5 @@
-"""The subcommands of `plan`: run (the default), check, graph, verify."""
+"""The subcommands of `plan` that plan, compile or verify one task: run (the default), check, graph, verify;
+each calls the compiler and the runtime and prints what they found."""
 
 from __future__ import annotations
 
@@ -9,8 +10,8 @@ from leafwise.compiler.compile import compile_task
 from leafwise.errors import PlanFileError, UsageError
 
 from .graph_view import render_dot, render_text
-from .main import EXIT_SOLVED, EXIT_UNSOLVED, _spec_path
 from .progress import Progress
+from .usage import EXIT_SOLVED, EXIT_UNSOLVED, spec_path
 
 
 def _say(args, text: str) -> None:
@@ -27,7 +28,7 @@ def run(args) -> int:
     from leafwise.runtime.plan_file import plan_to_json, write_plan
     from leafwise.runtime.planner import Planner
 
-    spec = _spec_path(args.spec)
+    spec = spec_path(args.spec)
     if args.time_limit is not None and args.time_limit <= 0:
         raise UsageError(
             f"--time-limit must be positive, not {args.time_limit:g}", None, "e.g. --time-limit 30"
@@ -79,7 +80,7 @@ def _report(result, out: Path, rrd: Path | None) -> str:
 
 
 def check(args) -> int:
-    compiled = compile_task(str(_spec_path(args.spec)), visuals=False)
+    compiled = compile_task(str(spec_path(args.spec)), visuals=False)
     g = compiled.graph
     print(
         f"{args.spec}: ok: {len(g.main_states())} states ({len(g.states)} with waypoints), "
@@ -89,7 +90,7 @@ def check(args) -> int:
 
 
 def graph(args) -> int:
-    compiled = compile_task(str(_spec_path(args.spec)))
+    compiled = compile_task(str(spec_path(args.spec)))
     print(render_text(compiled.graph), end="")
     if args.dot:
         from leafwise.runtime.atomic import write_text_atomic

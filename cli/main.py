@@ -1,19 +1,21 @@
-"""The `plan` command: `plan spec.task` compiles, plans, writes the plan file and the recording."""
+"""The `plan` command: `plan spec.task` compiles, plans, writes the plan file and the recording.
+
+This module builds the parser of every subcommand and dispatches to the module that runs it (commands.py:
+run, check, graph, verify; sweep.py: sweep); those call the library and print, and never import this one.
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 from leafwise.compiler.errors import names_hint
 from leafwise.errors import LeafwiseError, UsageError, UserError
 
 from .sweep import add_parser as add_sweep_parser
+from .usage import EXIT_INTERRUPTED, EXIT_USAGE
 
 SUBCOMMANDS = ("run", "check", "graph", "verify", "sweep")
-EXIT_SOLVED, EXIT_UNSOLVED, EXIT_USAGE = 0, 1, 2
-EXIT_INTERRUPTED = 130  # 128 + SIGINT, as a shell reports a command Ctrl-C stopped
 
 
 class _Parser(argparse.ArgumentParser):
@@ -101,13 +103,6 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("plan: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
-
-
-def _spec_path(text: str) -> Path:
-    path = Path(text)
-    if not path.is_file():
-        raise UsageError(f"no such file: {text}", None, "give the path of a .task file, e.g. specs/door.task")
-    return path
 
 
 if __name__ == "__main__":

@@ -1,5 +1,7 @@
 """The layering rules, read from the source: errors below everything, runtime below the compiler, the
-compiler below the command line (the runtime is the machine the compiler targets; it never imports it)."""
+compiler below the sweep engine, all of them below the command line (the runtime is the machine the
+compiler targets; it never imports it; the sweep never imports the command line that drives it); and no
+import cycle among the command line's modules (main.py dispatches, the subcommands never import it)."""
 
 from __future__ import annotations
 
@@ -13,6 +15,7 @@ PACKAGE = {
     "grammar": "leafwise.grammar",
     "compiler": "leafwise.compiler",
     "runtime": "leafwise.runtime",
+    "sweep": "leafwise.sweep",
     "cli": "leafwise.cli",
 }
 # what each layer may import of leafwise (besides itself)
@@ -21,7 +24,14 @@ ALLOWED = {
     "leafwise.grammar": {"leafwise.errors"},
     "leafwise.runtime": {"leafwise.errors"},
     "leafwise.compiler": {"leafwise.errors", "leafwise.grammar", "leafwise.runtime"},
-    "leafwise.cli": {"leafwise.errors", "leafwise.grammar", "leafwise.runtime", "leafwise.compiler"},
+    "leafwise.sweep": {"leafwise.errors", "leafwise.runtime", "leafwise.compiler"},
+    "leafwise.cli": {
+        "leafwise.errors",
+        "leafwise.grammar",
+        "leafwise.runtime",
+        "leafwise.compiler",
+        "leafwise.sweep",
+    },
 }
 
 
@@ -66,3 +76,60 @@ def test_the_rule_would_catch_the_runtime_importing_the_compiler():
     found = _imports("leafwise.runtime", text)
     assert found == {"leafwise.compiler.compile", "leafwise.runtime.scene"}
     assert _layer("leafwise.compiler.compile") not in ALLOWED["leafwise.runtime"]
+
+
+def _siblings(package: str, text: str) -> set[str]:
+    """The modules of `package` a module of it imports (`from .x import`, `from . import x`, absolute)."""
+    out = set()
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, ast.ImportFrom) and node.level == 1:
+            out |= {node.module.split(".")[0]} if node.module else {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith(package + "."):
+            out.add(node.module.split(".")[2])
+        elif isinstance(node, ast.ImportFrom) and node.module == package:
+            out |= {a.name for a in node.names}
+        elif isinstance(node, ast.Import):
+            out |= {a.name.split(".")[2] for a in node.names if a.name.startswith(package + ".")}
+    return out
+
+
+def _module_graph(folder: str) -> dict[str, set[str]]:
+    """module → the modules of the same package it imports, for every module of `folder`."""
+    names = {p.stem: p for p in (ROOT / folder).glob("*.py") if p.stem != "__init__"}
+    return {
+        name: _siblings(PACKAGE[folder], path.read_text(encoding="utf-8")) & set(names)
+        for name, path in names.items()
+    }
+
+
+def _cycle(graph: dict[str, set[str]]) -> list[str]:
+    """One import cycle of `graph` ([] if there is none), depth first."""
+    state: dict[str, str] = {}
+
+    def visit(node: str, path: list[str]) -> list[str]:
+        state[node] = "open"
+        for nxt in sorted(graph[node]):
+            if state.get(nxt) == "open":
+                return [*path[path.index(nxt) :], nxt] if nxt in path else [node, nxt]
+            if nxt not in state and (found := visit(nxt, [*path, nxt])):
+                return found
+        state[node] = "done"
+        return []
+
+    for start in sorted(graph):
+        if start not in state and (found := visit(start, [start])):
+            return found
+    return []
+
+
+@pytest.mark.parametrize("folder", ["cli", "sweep"])
+def test_the_modules_of_a_package_import_each_other_without_a_cycle(folder):
+    assert _cycle(_module_graph(folder)) == []
+
+
+def test_the_cycle_rule_would_catch_a_subcommand_importing_main():
+    assert _cycle({"main": {"commands"}, "commands": {"main", "usage"}, "usage": set()}) == [
+        "commands",
+        "main",
+        "commands",
+    ]

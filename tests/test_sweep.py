@@ -13,9 +13,12 @@ import numpy as np
 import pytest
 
 from leafwise.cli.main import main
-from leafwise.cli.sweep import _paired_text, execute
-from leafwise.cli.sweep_backends import LocalBackend
-from leafwise.cli.sweep_grid import WORKER_DIED, RunsFile, RunTask, grid, run_task
+from leafwise.sweep.backends import LocalBackend
+from leafwise.sweep.engine import execute
+from leafwise.sweep.grid import RunTask, grid
+from leafwise.sweep.report import paired_text
+from leafwise.sweep.runs_file import RunsFile
+from leafwise.sweep.worker import WORKER_DIED, run_task
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 PICK_PLACE = SPECS / "ur5_pick_place.task"
@@ -177,7 +180,7 @@ def test_tiny_grid_runs_on_a_dask_scheduler(dask_scheduler, tmp_path):
 
 @pytest.mark.parametrize("always", [False, True], ids=["dies_once_then_solved", "dies_twice_recorded"])
 def test_dask_worker_killed_mid_run_is_retried_then_recorded_never_lost(dask_scheduler, tmp_path, always):
-    from leafwise.cli.sweep_backends import DaskBackend
+    from leafwise.sweep.backends import DaskBackend
 
     runs = RunsFile(tmp_path / "runs.csv")
     execute(
@@ -234,5 +237,5 @@ def test_the_held_out_comparison_says_which_is_faster_only_beyond_the_noise(adap
     rows = _timed_rows("0.5", times) + _timed_rows(
         "adaptive", adaptive_scale * times * (noise if adaptive_scale == 1.0 else 1.0)
     )
-    text = " ".join(_paired_text(rows, ("0.5", "0.5")))
+    text = " ".join(paired_text(rows, ("0.5", "0.5")))
     assert "Seed by seed (40 seeds" in text and verdict in text, text

@@ -8,7 +8,7 @@ from concurrent.futures.process import BrokenProcessPool
 
 from leafwise.errors import LeafwiseError, UsageError
 
-from .sweep_grid import WORKER_DIED, error_text
+from .worker import WORKER_DIED, error_text
 
 
 class LocalBackend:

@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
+import io
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import matplotlib
@@ -14,7 +13,9 @@ matplotlib.use("Agg")  # files only: no display, no GUI toolkit
 import matplotlib.pyplot as plt  # noqa: E402 -- after the backend is chosen
 import numpy as np  # noqa: E402
 
-from .sweep_grid import ADAPTIVE, label  # noqa: E402
+from leafwise.runtime.atomic import write_bytes_atomic  # noqa: E402
+
+from .grid import ADAPTIVE, label  # noqa: E402
 
 # file, Cell attribute, title, colour-bar label, number format, colour map, colour range (None: the data's)
 FIGURES = (
@@ -113,15 +114,10 @@ def _fmt(fmt: str, v: float) -> str:
 
 
 def _save_atomic(fig, path: Path) -> None:
-    """PNG at `path` through a temporary file in the same folder and a rename: never a half-written image."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    """The figure as a PNG at `path`, written atomically: never a half-written image."""
+    buffer = io.BytesIO()
     try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png")
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+        fig.savefig(buffer, format="png")
     finally:
         plt.close(fig)
+    write_bytes_atomic(path, buffer.getvalue())

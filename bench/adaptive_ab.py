@@ -1,6 +1,6 @@
 """Adaptive transition probabilities against a spec's own fixed ones, seed by seed in one process.
 
-    python bench/adaptive_ab.py specs/door.task bench/problems/ur3_spheres.task --seeds 20
+    python -m bench.adaptive_ab specs/door.task bench/problems/ur3_spheres.task --seeds 20
 
 A benchmark, not a test: per spec, both modes plan every seed in turn (fixed, then adaptive: the same machine
 state for both), with no shortcutting; it prints each mode's solved count, median and mean planning time (a
@@ -51,7 +51,7 @@ def summary(spec: str, times: dict[str, np.ndarray], time_limit: float) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m bench.adaptive_ab", description=__doc__.splitlines()[0])
     parser.add_argument("specs", nargs="+", help=".task files")
     parser.add_argument("--seeds", type=int, default=20, help="seeds 1..N (default: 20)")
     parser.add_argument("--first-seed", type=int, default=1, help="the first seed (default: 1)")

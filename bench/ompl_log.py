@@ -37,28 +37,29 @@ STATUS_OF = {
 NO_MEMORY_LIMIT = -1  # as MoveIt's logs write it: runs have no memory cap
 
 
-def _stat(key: str):
+def stat(key: str):
+    """A run's property read from its stats."""
     return lambda r: r.stats.get(key)
 
 
 # (property as OMPL writes it: "name TYPE", value of a run); written sorted by name, as OMPL does
 PROPERTIES = {
-    "collision checks INTEGER": _stat("collision_checks"),
-    "connections INTEGER": _stat("connections"),
+    "collision checks INTEGER": stat("collision_checks"),
+    "connections INTEGER": stat("connections"),
     "correct solution BOOLEAN": lambda r: r.verified,
     "cpu time REAL": lambda r: r.cpu_time_s,
-    "e_distri REAL": _stat("e_distri"),
-    "e_foliation REAL": _stat("e_foliation"),
-    "extension failures INTEGER": _stat("extension_failures"),
-    "extensions INTEGER": _stat("extensions"),
-    "iterations INTEGER": _stat("iterations"),
-    "leaves INTEGER": _stat("leaves"),
+    "e_distri REAL": stat("e_distri"),
+    "e_foliation REAL": stat("e_foliation"),
+    "extension failures INTEGER": stat("extension_failures"),
+    "extensions INTEGER": stat("extensions"),
+    "iterations INTEGER": stat("iterations"),
+    "leaves INTEGER": stat("leaves"),
     "memory REAL": lambda r: r.peak_rss_mb,
-    "nodes INTEGER": _stat("nodes"),
+    "nodes INTEGER": stat("nodes"),
     "overhead time REAL": lambda r: r.overhead_time_s,
     "plan configurations INTEGER": lambda r: r.configurations if r.solved else None,
     "plan segments INTEGER": lambda r: r.segments if r.solved else None,
-    "projection failures INTEGER": _stat("projection_failures"),
+    "projection failures INTEGER": stat("projection_failures"),
     "seed INTEGER": lambda r: r.seed,
     "simplification time REAL": lambda r: r.shortcut_time_s if r.solved else None,
     "solved BOOLEAN": lambda r: r.solved,

@@ -1,4 +1,5 @@
-"""One run: the `plan` CLI in its own process for one spec and seed, timed; its plan read and verified."""
+"""A planner in a process of its own, timed with wait4 (Run, the one record of such a run, for leafwise and
+HPP alike), and leafwise's run: the `plan` CLI for one spec and seed, its plan read and verified."""
 
 from __future__ import annotations
 
@@ -25,21 +26,22 @@ SOLVED, UNSOLVED, CRASHED = "solved", "unsolved", "crashed"
 
 @dataclass(frozen=True)
 class Run:
-    """What one process did. Times in [s], memory in [MB]; `stats` is the plan file's, {} if none was read."""
+    """One planner process, leafwise's `plan run` or an HPP script: how the process went and what it
+    reported. Times in [s], memory in [MB]. bench/run.py, bench/compare and the OMPL logs all read this."""
 
-    spec: str
+    spec: str  # what was planned: the .task file (leafwise), the problem (HPP)
     seed: int
-    status: str  # SOLVED, UNSOLVED or CRASHED (no readable plan: error exit, signal, killed)
+    status: str  # SOLVED, UNSOLVED or CRASHED (no readable result: error exit, signal, killed)
     exit_code: int | None  # negative: killed by that signal
     wall_time_s: float  # the whole process: interpreter start, imports, compile, plan, write
     cpu_time_s: float  # user + system time of the process
     peak_rss_mb: float  # maximum resident set size of the process
-    stats: dict
-    segments: int
-    configurations: int
-    verified: bool | None  # `plan verify` on a solved plan; None when there was nothing to verify
-    error: str  # why a run crashed or a plan failed verification, else ""
-    plan_file: str
+    stats: dict  # the plan file's stats (leafwise), the script's JSON line (HPP); {} if none was read
+    verified: bool | None  # `plan verify` (leafwise), the script's path check (HPP); None if unsolved
+    error: str  # why a run crashed or its result failed the check, else ""
+    segments: int = 0  # of the plan (leafwise)
+    configurations: int = 0
+    plan_file: str = ""
 
     @property
     def solved(self) -> bool:
@@ -57,26 +59,46 @@ class Run:
         return None if total is None or planning is None or not self.solved else total - planning
 
     @property
+    def load_graph_time_s(self) -> float | None:
+        """Model loading + graph building, when the process reports them (HPP's load_time_s, graph_time_s)."""
+        load, graph = self.stats.get("load_time_s"), self.stats.get("graph_time_s")
+        return None if load is None or graph is None else load + graph
+
+    @property
     def cpu_share(self) -> float:
         """CPU time / wall time: about 1 for a process that had a CPU to itself, less when it had to wait."""
         return self.cpu_time_s / self.wall_time_s if self.wall_time_s > 0 else 0.0
 
     @property
     def overhead_time_s(self) -> float | None:
-        """Everything but the search: wall time − planning time (model loading and graph building mostly)."""
-        return None if self.planning_time_s is None else self.wall_time_s - self.planning_time_s
+        """Everything but the search: wall time − planning time − the process's own check of its result
+        (stats.check_time_s, HPP's): interpreter start, imports, model loading and graph building mostly."""
+        t = self.planning_time_s
+        return None if t is None else self.wall_time_s - t - self.stats.get("check_time_s", 0.0)
 
 
 @dataclass(frozen=True)
-class _Process:
+class Process:
+    """How a process went: its exit code, wall and CPU time [s], peak memory [MB], killed at its time-out."""
+
     exit_code: int
     wall_time_s: float
     cpu_time_s: float
     peak_rss_mb: float
     killed: bool
 
+    def run(self, spec: str, seed: int, status: str, stats: dict, verified, error: str, **plan) -> Run:
+        """The Run of this process, with what it reported (`plan`: segments, configurations, plan_file)."""
+        times = (self.wall_time_s, self.cpu_time_s, self.peak_rss_mb)
+        return Run(spec, seed, status, self.exit_code, *times, stats, verified, error, **plan)
 
-def _run_process(cmd: list[str], timeout_s: float, log: Path) -> _Process:
+
+def kill_after(time_limit_s: float) -> float:
+    """When a run with planning time limit `time_limit_s` is killed [s]."""
+    return time_limit_s * GRACE_FACTOR + GRACE_S
+
+
+def run_process(cmd: list[str], timeout_s: float, log: Path) -> Process:
     """Run `cmd` with its output to `log`; kill it after `timeout_s`. Reaps it with wait4 for its rusage."""
     lock, state = threading.Lock(), {"exited": False, "killed": False}
     with open(log, "wb") as out:
@@ -98,7 +120,7 @@ def _run_process(cmd: list[str], timeout_s: float, log: Path) -> _Process:
         timer.cancel()
         _, status, usage = os.wait4(proc.pid, 0)
         proc.returncode = os.waitstatus_to_exitcode(status)  # Popen must not wait for it again
-    return _Process(
+    return Process(
         proc.returncode, wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024, state["killed"]
     )
 
@@ -161,7 +183,7 @@ def run_once(spec: str, seed: int, time_limit_s: float, plans_dir: Path) -> Run:
         "--no-rrd",
         "--quiet",
     ]
-    p = _run_process(cmd, time_limit_s * GRACE_FACTOR + GRACE_S, log)
+    p = run_process(cmd, kill_after(time_limit_s), log)
     data, error = _read_plan(plan)
     if p.killed:
         data, error = None, f"killed after {p.wall_time_s:.0f} s (time limit {time_limit_s:g} s)"
@@ -175,18 +197,14 @@ def run_once(spec: str, seed: int, time_limit_s: float, plans_dir: Path) -> Run:
         verified, problem = verify(plan)
         error = error or problem
     segments = (data or {}).get("segments", [])
-    return Run(
-        spec=spec,
-        seed=seed,
-        status=status,
-        exit_code=p.exit_code,
-        wall_time_s=p.wall_time_s,
-        cpu_time_s=p.cpu_time_s,
-        peak_rss_mb=p.peak_rss_mb,
-        stats=(data or {}).get("stats") or {},
+    return p.run(
+        spec,
+        seed,
+        status,
+        (data or {}).get("stats") or {},
+        verified,
+        error,
         segments=len(segments),
         configurations=sum(len(s.get("configurations", [])) for s in segments),
-        verified=verified,
-        error=error,
         plan_file=str(plan),
     )

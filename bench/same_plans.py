@@ -25,7 +25,7 @@ SPECS = sorted((REPO / "specs").glob("*.task")) + sorted((REPO / "bench" / "prob
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="python -m bench.same_plans", description=__doc__.splitlines()[0])
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--seeds", type=int, default=2)
     p.add_argument("--time-limit", type=float, default=120.0)

@@ -8,7 +8,7 @@ A problem script defines its scene (the models it loads, the graph, start and go
     python bench/hpp/<problem>.py --write-leafwise-task PATH    # the like-for-like leafwise task
     python bench/hpp/<problem>.py --describe                    # its joints: bounds, start, goal, locks
 
-It does not import leafwise, and leafwise does not import it: bench/compare.py runs both as processes.
+It does not import leafwise, and leafwise does not import it: bench/compare/ runs both as processes.
 The JSON line holds: solved, planning_time_s (ManipulationPlanner.solve alone), nodes (HPP's roadmap
 nodes, start and goal included), import_time_s, load_time_s (the models), graph_time_s (the constraint
 graph and the problem's settings), seed, python_hash_seed (the seed too, see ensure_environment), error
@@ -267,7 +267,7 @@ def check_path(robot, problem, graph, path, q_init, q_goal, step: float = 0.01) 
 
 
 def emit(result: dict) -> None:
-    """The run's one JSON line on stdout (bench/compare.py reads the last line that parses)."""
+    """The run's one JSON line on stdout (bench/compare/hpp.py reads the last line that parses)."""
     print(json.dumps(result), flush=True)
 
 
@@ -353,7 +353,7 @@ def run(p: Problem, argv=None) -> int:
 
 def describe(robot, q_init, q_goal) -> dict:
     """{"joints": [{name, nq, lower, upper, start, goal, locked}]} in configuration order: what
-    bench/compare.py compares with leafwise's compiled task (bench/compare_check.py)."""
+    bench/compare compares with leafwise's compiled task (bench/compare/check.py)."""
     model = robot.model()
     joints = []
     for jid in range(1, model.njoints):

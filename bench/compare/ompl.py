@@ -7,8 +7,8 @@ plots both planners of the problem side by side: `ompl_benchmark_statistics.py L
 
 from __future__ import annotations
 
-from . import ompl_log
-from .machine import Machine
+from .. import ompl_log
+from ..machine import Machine
 
 LEAFWISE = ompl_log.PLANNER  # "leafwise_crrt"
 HPP = "hpp_manipulation_planner"
@@ -21,30 +21,35 @@ def _leafwise_properties():
     return props
 
 
+# what an HPP run shares with a leafwise one (the same Run record, read the same way), and its own times
+SHARED = (
+    "correct solution BOOLEAN",
+    "cpu time REAL",
+    "memory REAL",
+    "nodes INTEGER",
+    "overhead time REAL",
+    "seed INTEGER",
+    "solved BOOLEAN",
+    "status ENUM",
+    "time REAL",
+    "wall time REAL",
+)
+
+
 def _hpp_properties():
-    status = ompl_log.STATUS_OF
-    return {
-        "check time REAL": lambda h: h.result.get("check_time_s"),
-        "correct solution BOOLEAN": lambda h: h.valid,
-        "cpu time REAL": lambda h: h.cpu_time_s,
-        "graph time REAL": lambda h: h.result.get("graph_time_s"),
-        "import time REAL": lambda h: h.result.get("import_time_s"),
+    stat = ompl_log.stat
+    return {k: ompl_log.PROPERTIES[k] for k in SHARED} | {
+        "check time REAL": stat("check_time_s"),
+        "graph time REAL": stat("graph_time_s"),
+        "import time REAL": stat("import_time_s"),
         "load graph time REAL": lambda h: h.load_graph_time_s,
-        "load time REAL": lambda h: h.result.get("load_time_s"),
-        "memory REAL": lambda h: h.peak_rss_mb,
-        "nodes INTEGER": lambda h: h.result.get("nodes"),
-        "overhead time REAL": lambda h: h.overhead_time_s,
-        "path length REAL": lambda h: h.result.get("path_length"),
-        "seed INTEGER": lambda h: h.seed,
-        "solved BOOLEAN": lambda h: h.solved,
-        "status ENUM": lambda h: status[h.status],
-        "time REAL": lambda h: h.planning_time_s,
-        "wall time REAL": lambda h: h.wall_time_s,
+        "load time REAL": stat("load_time_s"),
+        "path length REAL": stat("path_length"),
     }
 
 
 class _LeafwiseRow:
-    """A leafwise Run seen through ompl_log.PROPERTIES, with the set-up times of compare_setup."""
+    """A leafwise Run seen through ompl_log.PROPERTIES, with the set-up times of setup_times.py."""
 
     def __init__(self, run, setup: dict):
         self._run, self.setup = run, setup
@@ -80,7 +85,7 @@ def render(
     command: str,
     tasks: dict,
 ) -> str:
-    """`pairs`: the problem's Pair objects (compare.py), one per seed, in seed order."""
+    """`pairs`: the problem's Pair objects (main.py), one per seed, in seed order."""
     hpp = ", ".join(f"{k} {v}" for k, v in hpp_versions.items())
     setup = (
         f"leafwise vs HPP on problem {name}: leafwise task {tasks['leafwise']}, HPP script {tasks['hpp']}\n"

@@ -3,10 +3,10 @@ imports and compiles a task as `plan run --no-rrd` does (without visual meshes: 
 nothing), builds the planner (its constraint sets and broadphases, as HPP's graph initialize builds its
 solvers: outside the planning time on both sides) and prints {import_time_s, compile_time_s} as JSON.
 
-    python bench/compare_setup.py TASK
-    python bench/compare_setup.py TASK --describe    # the task's joints instead (bench/compare_check.py)
+    python -m bench.compare.setup_times TASK
+    python -m bench.compare.setup_times TASK --describe    # the task's joints instead (check.py)
 
-bench/compare.py runs it beside each leafwise run (in its own process, untimed by the run) so the table can
+bench/compare runs it beside each leafwise run (in its own process, untimed by the run) so the table can
 say where a `plan` process's time goes: interpreter start, imports, compile (models, graph, projectors),
 planning. The process's own wall time minus the two is the interpreter's start and exit.
 """
@@ -16,7 +16,6 @@ from __future__ import annotations
 import json
 import sys
 import time
-from pathlib import Path
 
 
 def main(argv=None) -> int:
@@ -28,10 +27,8 @@ def main(argv=None) -> int:
 
     t1 = time.perf_counter()
     compiled = compile_task(task, visuals=False)  # as `plan run --no-rrd` (bench/runs.py's run) compiles it
-    t2 = time.perf_counter()
-    if flags == ["--describe"]:  # the task's joints, for bench/compare_check.py
-        sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # so that `bench` imports as a package
-        from bench.compare_check import leafwise_joints
+    if flags == ["--describe"]:  # the task's joints, for check.py
+        from .check import leafwise_joints
 
         print(json.dumps(leafwise_joints(compiled)), flush=True)
         return 0

@@ -1,5 +1,5 @@
-"""Are the two sides of a compared problem the same problem? bench/compare.py asks each side for its joints
-(`bench/hpp/<script> --describe`, `bench/compare_setup.py TASK --describe`: name, coordinates, bounds,
+"""Are the two sides of a compared problem the same problem? bench/compare asks each side for its joints
+(`bench/hpp/<script> --describe`, `python -m bench.compare.setup_times TASK --describe`: name, coordinates, bounds,
 start, goal, locked value) and lists what differs beyond what the sides are known to do differently:
 HPP's placement keeps a 0.1 mm gap under a resting object (START_GOAL_TOL), and HPP's bounds of a free
 root's rotation coordinates are +-1.0001 where leafwise's are +-1 (ROTATION_TOL).
@@ -89,15 +89,17 @@ def _show(values: list[float]) -> str:
     return "[" + ", ".join(f"{v:.4g}" for v in values) + "]"
 
 
-def check(hpp_cmd: list[str], leafwise_cmd: list[str]) -> list[str]:
-    """Run both descriptions (each command prints one JSON line) and compare them; a side that fails to
-    describe itself is one line saying so."""
+def check(hpp_cmd: list[str], leafwise_cmd: list[str], cwd=None) -> list[str]:
+    """Run both descriptions (each command prints one JSON line, run in `cwd`) and compare them; a side that
+    fails to describe itself is one line saying so."""
     import json
     import subprocess
 
     described = []
     for side, cmd in (("HPP", hpp_cmd), ("leafwise", leafwise_cmd)):
-        done = subprocess.run(cmd, capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=600)
+        done = subprocess.run(
+            cmd, capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=600, cwd=cwd
+        )
         try:
             described.append(json.loads(done.stdout.strip().splitlines()[-1]))
         except (ValueError, IndexError):

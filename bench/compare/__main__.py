@@ -1,0 +1,8 @@
+"""`python -m bench.compare`: see bench/compare/__init__.py."""
+
+import sys
+
+from .main import main
+
+if __name__ == "__main__":
+    sys.exit(main())

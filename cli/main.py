@@ -12,7 +12,7 @@ import sys
 from leafwise.compiler.errors import names_hint
 from leafwise.errors import LeafwiseError, UsageError, UserError
 
-from .sweep import add_parser as add_sweep_parser
+from . import sweep
 from .usage import EXIT_INTERRUPTED, EXIT_USAGE
 
 SUBCOMMANDS = ("run", "check", "graph", "verify", "sweep")
@@ -65,7 +65,7 @@ def _parser() -> _Parser:
     verify.add_argument("plan")
     verify.add_argument("--task", help="the .task file (default: the one the plan names)")
     verify.add_argument("--quiet", action="store_true")
-    add_sweep_parser(sub)
+    sweep.add_parser(sub)
     return p
 
 
@@ -88,10 +88,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         args = _args(argv)
         if args.command == "sweep":
-            from .sweep import sweep
-
-            return sweep(args)
-        from . import commands
+            return sweep.sweep(args)
+        from . import commands  # the compiler and the runtime: imported once a subcommand needs them
 
         return getattr(commands, args.command)(args)
     except UserError as err:

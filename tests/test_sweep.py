@@ -83,6 +83,13 @@ def test_tiny_grid_writes_every_run_once_the_report_and_the_plots(tiny_sweep):
     assert not [p for p in tiny_sweep.iterdir() if p.suffix == ".tmp"]
 
 
+def test_report_and_plots_are_written_with_ordinary_permissions(tiny_sweep):
+    umask = os.umask(0)
+    os.umask(umask)
+    for name in ("report.md", *PLOTS):  # written through runtime/atomic.py, not left at mkstemp's 0600
+        assert (tiny_sweep / name).stat().st_mode & 0o777 == 0o666 & ~umask, name
+
+
 def test_resume_runs_only_the_missing_runs(tiny_sweep, tmp_path):
     out = tmp_path / "resumed"
     shutil.copytree(tiny_sweep, out)

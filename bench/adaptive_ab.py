@@ -1,6 +1,6 @@
 """Adaptive transition probabilities against a spec's own fixed ones, seed by seed in one process.
 
-    python bench/adaptive_ab.py specs/door.task bench/problems/ur3_spheres.task --seeds 20
+    python -m bench.adaptive_ab specs/door.task bench/problems/ur3_spheres.task --seeds 20
 
 A benchmark, not a test: per spec, both modes plan every seed in turn (fixed, then adaptive: the same machine
 state for both), with no shortcutting; it prints each mode's solved count, median and mean planning time (a
@@ -11,14 +11,13 @@ faster. Planning time is `stats.planning_time_s`, the search alone.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
 
 import numpy as np
 
+from leafwise.api import plan
 from leafwise.compiler.compile import compile_task
 from leafwise.compiler.errors import CompileError
-from leafwise.runtime.search.rrt import ConstrainedRRT as Planner
 
 
 def compare(spec: str, seeds: range, time_limit: float) -> dict[str, np.ndarray]:
@@ -27,14 +26,9 @@ def compare(spec: str, seeds: range, time_limit: float) -> dict[str, np.ndarray]
     times: dict[str, list[float]] = {"fixed": [], "adaptive": []}
     for seed in seeds:
         for mode in times:
-            settings = dataclasses.replace(
-                compiled.settings,
-                seed=seed,
-                adaptive=mode == "adaptive",
-                shortcut_iterations=0,
-                time_limit=time_limit,
+            result = plan(
+                compiled, seed=seed, adaptive=mode == "adaptive", shortcut_iterations=0, time_limit=time_limit
             )
-            result = Planner(compiled.problem, settings).solve()
             times[mode].append(result.stats["planning_time_s"] if result.solved else time_limit)
     return {mode: np.array(t) for mode, t in times.items()}
 
@@ -51,7 +45,7 @@ def summary(spec: str, times: dict[str, np.ndarray], time_limit: float) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m bench.adaptive_ab", description=__doc__.splitlines()[0])
     parser.add_argument("specs", nargs="+", help=".task files")
     parser.add_argument("--seeds", type=int, default=20, help="seeds 1..N (default: 20)")
     parser.add_argument("--first-seed", type=int, default=1, help="the first seed (default: 1)")

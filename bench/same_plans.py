@@ -16,17 +16,17 @@ import json
 import sys
 from pathlib import Path
 
+from leafwise.api import plan
 from leafwise.compiler.compile import compile_task
 from leafwise.runtime.plan.format import TIME_STATS
 from leafwise.runtime.plan.writer import plan_to_json, write_plan
-from leafwise.runtime.search.rrt import ConstrainedRRT as Planner
 
 REPO = Path(__file__).resolve().parents[1]
 SPECS = sorted((REPO / "specs").glob("*.task")) + sorted((REPO / "bench" / "problems").glob("*.task"))
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="python -m bench.same_plans", description=__doc__.splitlines()[0])
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--seeds", type=int, default=2)
     p.add_argument("--time-limit", type=float, default=120.0)
@@ -38,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
         compiled = compile_task(str(spec), visuals=False)
         for seed in range(1, args.seeds + 1):
             run = compiled.with_settings(seed=seed, time_limit=args.time_limit)
-            result = Planner(run.problem, run.settings).solve()
+            result = plan(run)
             data = plan_to_json(run.problem, result, str(spec.relative_to(REPO)), run.resolved.text, seed)
             for key in TIME_STATS:
                 data["stats"].pop(key, None)

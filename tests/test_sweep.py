@@ -13,9 +13,12 @@ import numpy as np
 import pytest
 
 from leafwise.cli.main import main
-from leafwise.cli.sweep import _paired_text, execute
-from leafwise.cli.sweep_backends import LocalBackend
-from leafwise.cli.sweep_grid import WORKER_DIED, RunsFile, RunTask, grid, run_task
+from leafwise.sweep.backends import LocalBackend
+from leafwise.sweep.engine import execute
+from leafwise.sweep.grid import RunTask, grid
+from leafwise.sweep.report import paired_text
+from leafwise.sweep.runs_file import RunsFile
+from leafwise.sweep.worker import WORKER_DIED, run_task
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 PICK_PLACE = SPECS / "ur5_pick_place.task"
@@ -78,6 +81,13 @@ def test_tiny_grid_writes_every_run_once_the_report_and_the_plots(tiny_sweep):
     for name in PLOTS:
         assert (tiny_sweep / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name
     assert not [p for p in tiny_sweep.iterdir() if p.suffix == ".tmp"]
+
+
+def test_report_and_plots_are_written_with_ordinary_permissions(tiny_sweep):
+    umask = os.umask(0)
+    os.umask(umask)
+    for name in ("report.md", *PLOTS):  # written through runtime/atomic.py, not left at mkstemp's 0600
+        assert (tiny_sweep / name).stat().st_mode & 0o777 == 0o666 & ~umask, name
 
 
 def test_resume_runs_only_the_missing_runs(tiny_sweep, tmp_path):
@@ -177,7 +187,7 @@ def test_tiny_grid_runs_on_a_dask_scheduler(dask_scheduler, tmp_path):
 
 @pytest.mark.parametrize("always", [False, True], ids=["dies_once_then_solved", "dies_twice_recorded"])
 def test_dask_worker_killed_mid_run_is_retried_then_recorded_never_lost(dask_scheduler, tmp_path, always):
-    from leafwise.cli.sweep_backends import DaskBackend
+    from leafwise.sweep.backends import DaskBackend
 
     runs = RunsFile(tmp_path / "runs.csv")
     execute(
@@ -234,5 +244,5 @@ def test_the_held_out_comparison_says_which_is_faster_only_beyond_the_noise(adap
     rows = _timed_rows("0.5", times) + _timed_rows(
         "adaptive", adaptive_scale * times * (noise if adaptive_scale == 1.0 else 1.0)
     )
-    text = " ".join(_paired_text(rows, ("0.5", "0.5")))
+    text = " ".join(paired_text(rows, ("0.5", "0.5")))
     assert "Seed by seed (40 seeds" in text and verdict in text, text

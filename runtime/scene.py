@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -69,14 +69,20 @@ def _root_joint(kind: str):
     return {"fixed": None, "freeflyer": pin.JointModelFreeFlyer(), "planar": pin.JointModelPlanar()}[kind]
 
 
-def _load(spec: ModelSpec, package_dirs: Sequence[str], visuals: bool):
+def _load(spec: ModelSpec, package_dirs: Sequence[str], visuals: bool, geometry: bool = True):
     """Load one URDF with its root joint, SRDF-filtered self-collision pairs and prefixed names; its visual
-    meshes only when asked (they cost most of the loading and only a recording shows them)."""
+    meshes only when asked (they cost most of the loading and only a recording shows them), no geometry at
+    all without `geometry` (the kinematics alone)."""
     root = _root_joint(spec.root_joint)
     kwargs = {"package_dirs": list(package_dirs)}
     if root is not None:
         kwargs["root_joint"] = root
         kwargs["root_joint_name"] = "root_joint"
+    if not geometry:
+        (model,) = pin.buildModelsFromUrdf(spec.urdf, geometry_types=[], **kwargs)
+        coll, vis = pin.GeometryModel(), pin.GeometryModel()
+        _prefix(model, coll, vis, spec.prefix)
+        return model, coll, vis
     if visuals:
         model, coll, vis = pin.buildModelsFromUrdf(spec.urdf, **kwargs)
     else:
@@ -126,7 +132,9 @@ def _prefix(model, coll, vis, prefix: str) -> None:
 
 
 class Scene:
-    """A composite model: `model` (pin.Model), `collision` and `visual` (pin.GeometryModel), model ranges."""
+    """A composite model: `model` (pin.Model), `collision` and `visual` (pin.GeometryModel), model ranges.
+    `bounds` (joint name → lower, upper coordinates) replace the URDFs' position limits of those joints;
+    without `geometry`, the kinematics alone (no collision or visual geometry)."""
 
     def __init__(
         self,
@@ -134,6 +142,8 @@ class Scene:
         package_dirs: Sequence[str],
         frames: Sequence[FrameSpec] = (),
         visuals: bool = True,
+        bounds: Mapping[str, tuple[Sequence[float], Sequence[float]]] | None = None,
+        geometry: bool = True,
     ):
         self.specs = tuple(specs)
         self.package_dirs = tuple(package_dirs)
@@ -141,7 +151,7 @@ class Scene:
         coll, vis = pin.GeometryModel(), pin.GeometryModel()
         self.geometry_owner: dict[str, str] = {}  # geometry name -> model name
         for spec in self.specs:
-            m, c, v = _load(spec, package_dirs, visuals)
+            m, c, v = _load(spec, package_dirs, visuals, geometry)
             for g in c.geometryObjects:
                 self.geometry_owner[g.name] = spec.name
             placement = pose_to_se3(spec.placement) if spec.root_joint == "fixed" else pin.SE3.Identity()
@@ -151,6 +161,12 @@ class Scene:
         self.model, self.collision, self.visual = model, coll, vis
         for f in frames:
             self.add_frame(f)
+        if bounds:
+            lower, upper = self.model.lowerPositionLimit.copy(), self.model.upperPositionLimit.copy()
+            for name, (lo, hi) in bounds.items():
+                j = self.model.joints[self.joint_id(name)]
+                lower[j.idx_q : j.idx_q + j.nq], upper[j.idx_q : j.idx_q + j.nq] = lo, hi
+            self.model.lowerPositionLimit, self.model.upperPositionLimit = lower, upper
         self.data = self.model.createData()
 
     # -- construction helpers ------------------------------------------------------------------------------

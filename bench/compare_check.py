@@ -19,14 +19,14 @@ def leafwise_joints(compiled) -> dict:
     the goal leaves free has goal None."""
     from leafwise.runtime.constraints import LockedJoint
 
-    r = compiled.resolved
-    model = r.scene.model
-    locked = {c.idx_q for c in r.global_constraints if isinstance(c, LockedJoint) and not c.leaf}
+    p = compiled.problem
+    model = p.scene.model
+    locked = {c.idx_q for c in compiled.graph.global_constraints if isinstance(c, LockedJoint) and not c.leaf}
     joints = []
     for jid in range(1, model.njoints):
         j, name = model.joints[jid], model.names[jid]
         at = slice(j.idx_q, j.idx_q + j.nq)
-        start = [float(v) for v in r.q_start[at]]
+        start = [float(v) for v in p.q_start[at]]
         joints.append(
             {
                 "name": name,
@@ -34,7 +34,7 @@ def leafwise_joints(compiled) -> dict:
                 "lower": [float(v) for v in model.lowerPositionLimit[at]],
                 "upper": [float(v) for v in model.upperPositionLimit[at]],
                 "start": start,
-                "goal": None if r.goal_free[at].any() else [float(v) for v in r.goal_template[at]],
+                "goal": None if p.goal.free[at].any() else [float(v) for v in p.goal.template[at]],
                 "locked": _angle(start) if j.idx_q in locked else None,
             }
         )

@@ -1,4 +1,5 @@
-"""The compiler's front door: `.task` path → parsed, resolved, graph built, projectors bound: a Problem."""
+"""The compiler's front door: a `.task` path through the stages (parse → resolve → configure → graph →
+project) to a planning problem, checked collision-free at the start and the goal."""
 
 from __future__ import annotations
 
@@ -10,37 +11,57 @@ from leafwise.runtime.collision import CollisionChecker
 from leafwise.runtime.graph import ConstraintGraph
 from leafwise.runtime.problem import Goal, PlannerSettings, Problem
 
-from . import syntax as st
+from .configure import Configured, configure
 from .errors import CompileError
-from .graph_builder import build_graph, state_name
-from .parser import parse_file
+from .graph.modes import rest_state_name
+from .graph.spec import graph_spec
+from .language import GOAL, SCENE, planner_settings
+from .parse import syntax as st
+from .parse.parser import parse_file
+from .project.bind import build_graph
+from .project.robot import global_constraints, locked_joints
 from .resolve import resolve
-from .resolved import ResolvedTask
+from .resolve.resolved import ResolvedTask
 
 
 @dataclass(frozen=True, eq=False)
 class CompiledTask:
+    """A compiled task: its syntax tree, its resolved names, the runtime constraint graph, the planning
+    problem (Scene, graph, start, goal) and the planner settings of its `planner` block."""
+
     task: st.TaskFile
     resolved: ResolvedTask
     graph: ConstraintGraph
     problem: Problem
-
-    @property
-    def settings(self) -> PlannerSettings:
-        return self.resolved.settings
+    settings: PlannerSettings
 
     def with_settings(self, **changes) -> CompiledTask:
+        """The same task with other planner settings (None: keep the task's)."""
         changes = {k: v for k, v in changes.items() if v is not None}
-        return replace(
-            self, resolved=replace(self.resolved, settings=replace(self.resolved.settings, **changes))
-        )
+        return replace(self, settings=replace(self.settings, **changes))
 
 
-def _section(task: st.TaskFile, keyword: str):
-    return next((s.span for s in task.sections if s.keyword == keyword), None)
+def compile_task(path: str, visuals: bool = True) -> CompiledTask:
+    """Compile the `.task` file at `path`; every mistake in it or its files raises a CompileError."""
+    task = parse_file(path)
+    resolved = resolve(task)
+    configured = configure(resolved, visuals)
+    scene, q_start = configured.scene, configured.q_start
+    robot_wide = global_constraints(resolved.robot_wide, scene, q_start)
+    robot_wide += locked_joints(scene, resolved.locks, q_start)
+    spec = graph_spec(resolved, scene)
+    graph = build_graph(spec, scene, robot_wide)
+    start_state = graph.by_name[rest_state_name(spec, resolved.start_rests)]
+    goal_state = graph.by_name[rest_state_name(spec, resolved.goal_rests)]
+    goal = Goal(goal_state, configured.goal_template, configured.goal_free)
+    problem = Problem(scene, graph, q_start, start_state, goal, np.ones(scene.model.nq))
+    _check_free(problem, q_start, start_state, SCENE, task.section(SCENE))
+    moved = _moved_geometries(configured)
+    _check_free(problem, configured.goal_template, goal_state, GOAL, task.section(GOAL), moved)
+    return CompiledTask(task, resolved, graph, problem, planner_settings(task.settings))
 
 
-def _check_free(task, problem: Problem, q: np.ndarray, state, where: str, moved=frozenset()) -> None:
+def _check_free(problem: Problem, q: np.ndarray, state, where: str, span, moved=frozenset()) -> None:
     """`q` collides nowhere, apart from pairs with a geometry in `moved` (the planner will move those)."""
     pairs = CollisionChecker(problem.scene).colliding_pairs(q, state.allowed_contacts)
     pairs = [(a, b) for a, b in pairs if a not in moved and b not in moved]
@@ -48,18 +69,20 @@ def _check_free(task, problem: Problem, q: np.ndarray, state, where: str, moved=
         shown = ", ".join(f"{a} / {b}" for a, b in pairs[:4]) + (" ..." if len(pairs) > 4 else "")
         raise CompileError(
             f"the {where} configuration is in collision: {shown}",
-            _section(task, where),
+            span,
             "move the models apart or change the joint values",
         )
 
 
-def _moved_geometries(resolved: ResolvedTask) -> frozenset[str]:
+def _moved_geometries(configured: Configured) -> frozenset[str]:
     """Geometries a free goal joint moves: those below a joint (or its ancestors) with a free coordinate."""
-    model, geom = resolved.scene.model, resolved.scene.collision
+    model, geom = configured.scene.model, configured.scene.collision
     free = {
         jid
         for jid in range(1, model.njoints)
-        if resolved.goal_free[model.joints[jid].idx_q : model.joints[jid].idx_q + model.joints[jid].nq].any()
+        if configured.goal_free[
+            model.joints[jid].idx_q : model.joints[jid].idx_q + model.joints[jid].nq
+        ].any()
     }
     moved = set()
     for g in geom.geometryObjects:
@@ -69,30 +92,3 @@ def _moved_geometries(resolved: ResolvedTask) -> frozenset[str]:
         if jid > 0:
             moved.add(g.name)
     return frozenset(moved)
-
-
-def rest_state_name(resolved: ResolvedTask, rests: dict[str, str]) -> str:
-    """The state where nothing is held and each free-flying object rests where `rests` says."""
-    several = frozenset(o.name for o in resolved.graph.objects if len(o.surfaces) > 1)
-    return state_name((), tuple(sorted(rests.items())), several)
-
-
-def compile_task(path: str, visuals: bool = True) -> CompiledTask:
-    """Compile the `.task` file at `path`; every mistake in it or its files raises a CompileError."""
-    task = parse_file(path)
-    resolved = resolve(task, visuals)
-    graph = build_graph(resolved.graph, resolved.scene, resolved.global_constraints)
-    start_state = graph.by_name[rest_state_name(resolved, resolved.start_rests)]
-    goal_state = graph.by_name[rest_state_name(resolved, resolved.goal_rests)]
-    weights = np.ones(resolved.scene.model.nq)
-    problem = Problem(
-        resolved.scene,
-        graph,
-        resolved.q_start,
-        start_state,
-        Goal(goal_state, resolved.goal_template, resolved.goal_free),
-        weights,
-    )
-    _check_free(task, problem, resolved.q_start, start_state, "scene")
-    _check_free(task, problem, resolved.goal_template, goal_state, "goal", _moved_geometries(resolved))
-    return CompiledTask(task, resolved, graph, problem)

@@ -1,5 +1,6 @@
 """The compiler's errors: every mistake in a spec or an affordance file is a located `CompileError` (the
-classes live in leafwise/errors.py, below every layer); the hints that list the names that do exist."""
+classes live in leafwise/errors.py, below every layer); the hints that list the names that do exist, and
+the spans and source text that messages quote."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import difflib
 
 from leafwise.errors import CompileError, LeafwiseError, Span
 
-__all__ = ["CompileError", "LeafwiseError", "Span", "closest", "names_hint", "part_span"]
+__all__ = ["CompileError", "LeafwiseError", "Span", "closest", "names_hint", "part_span", "written"]
 
 
 def closest(name: str, candidates, n: int = 6) -> list[str]:
@@ -34,3 +35,11 @@ def part_span(name, index: int) -> Span:
     span = name.span
     start = span.column + sum(len(part) + 1 for part in name.parts[:index])
     return Span(span.path, span.line, start, span.line, start + len(name.parts[index]))
+
+
+def written(text: str, span: Span) -> str:
+    """The source text of a one-line `span` (a number as written: `400 deg`)."""
+    line = text.splitlines()[span.line - 1]
+    return (
+        line[span.column - 1 : span.end_column - 1] if span.end_line == span.line else line[span.column - 1 :]
+    )

@@ -7,8 +7,9 @@ from dataclasses import replace
 from leafwise.runtime.problem import Goal
 
 from .compile import CompiledTask
-from .graph_builder import build_graph
-from .resolved import Weight
+from .graph.spec import graph_spec
+from .project.bind import build_graph
+from .resolve.resolved import Weight
 
 
 def with_kind_weights(compiled: CompiledTask, weights: dict[str, float]) -> CompiledTask:
@@ -16,16 +17,14 @@ def with_kind_weights(compiled: CompiledTask, weights: dict[str, float]) -> Comp
 
     With one loop and one transition out of a state, `{"grasp": p, "transit": 1 - p}` makes P(NH→H) = p and
     `{"release": p, "transfer": 1 - p}` makes P(H→NH) = p, as in the thesis' sweep (§7.3)."""
-    spec = compiled.resolved.graph
+    old = compiled.problem
+    spec = graph_spec(compiled.resolved, old.scene)
     kinds = dict(spec.kind_weights)
     kinds.update({k: Weight(float(v)) for k, v in weights.items()})
     named = {}  # a named edge weight would override the kind being swept
     graph = build_graph(
-        replace(spec, kind_weights=kinds, edge_weights=named),
-        compiled.resolved.scene,
-        compiled.resolved.global_constraints,
+        replace(spec, kind_weights=kinds, edge_weights=named), old.scene, compiled.graph.global_constraints
     )
-    old = compiled.problem
     start = graph.by_name[old.start_state.name]
     goal = Goal(graph.by_name[old.goal.state.name], old.goal.template, old.goal.free)
     problem = replace(old, graph=graph, start_state=start, goal=goal)

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from leafwise.compiler.graph_builder import build_graph
-from leafwise.compiler.resolved import GraphSpec, GripperInfo, HandleInfo, ObjectInfo, SurfaceInfo
+from leafwise.compiler.graph.spec import GraphSpec, GripperInfo, HandleInfo, ObjectInfo, SurfaceInfo
+from leafwise.compiler.project.bind import build_graph
 from leafwise.runtime.problem import Goal, PlannerSettings, Problem
 from leafwise.runtime.scene import FrameSpec, ModelSpec, Scene
 

@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from leafwise.compiler.affordances import ContactSurface
-from leafwise.compiler.packages import share_dir
-from leafwise.compiler.resolved import GraphSpec, GripperInfo, HandleInfo, ObjectInfo, SurfaceInfo
+from leafwise.compiler.affordances.models import ContactSurface
+from leafwise.compiler.affordances.packages import share_dir
+from leafwise.compiler.graph.spec import GraphSpec, GripperInfo, HandleInfo, ObjectInfo, SurfaceInfo
 from leafwise.runtime.sampling import sample_configuration
 from leafwise.runtime.scene import FrameSpec, ModelSpec, Scene
 

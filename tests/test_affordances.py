@@ -13,11 +13,11 @@ import pinocchio as pin
 import pytest
 from golden_util import assert_golden
 
-from leafwise.compiler.affordance_loader import check_names, load_affordance
-from leafwise.compiler.affordances import ContactSurface, Handle, schema_text
+from leafwise.compiler.affordances.loader import check_names, load_affordance
+from leafwise.compiler.affordances.models import ContactSurface, Handle, schema_text
+from leafwise.compiler.affordances.packages import package_dirs, resolve_path, share_dir
+from leafwise.compiler.affordances.srdf import read_srdf_tags
 from leafwise.compiler.errors import CompileError, Span
-from leafwise.compiler.packages import package_dirs, resolve_path, share_dir
-from leafwise.compiler.srdf_tags import read_srdf_tags
 
 ROOT = Path(__file__).resolve().parents[1]
 AFFORDANCES = sorted((ROOT / "specs" / "affordances").glob("*.yaml"))
@@ -274,7 +274,7 @@ def compile_error(tmp_path, monkeypatch, text: str) -> CompileError:
         (share / package).mkdir(parents=True)
         (share / package / "package.xml").write_text("<package/>")
     (share / "cmake").mkdir()  # a folder without package.xml is not a package
-    monkeypatch.setattr("leafwise.compiler.packages.package_dirs", lambda: [str(share)])
+    monkeypatch.setattr("leafwise.compiler.affordances.packages.package_dirs", lambda: [str(share)])
     Path("bad.yaml").write_text(text)
     with pytest.raises(CompileError) as caught:
         load_affordance(Path("bad.yaml"))
@@ -344,5 +344,5 @@ def test_package_uri_resolves_in_example_robot_data():
 def test_schema_file_is_up_to_date():
     written = (ROOT / "docs" / "affordance.schema.json").read_text()
     assert written == schema_text(), (
-        "refresh: python -m leafwise.compiler.affordances > docs/affordance.schema.json"
+        "refresh: python -m leafwise.compiler.affordances.models > docs/affordance.schema.json"
     )

@@ -13,7 +13,7 @@ import pytest
 import scenes
 
 from leafwise.compiler.compile import compile_task
-from leafwise.compiler.projectors import ProjectorFactory
+from leafwise.compiler.project.factory import ProjectorFactory
 from leafwise.runtime.constraints import Kinematics
 from leafwise.runtime.explicit import explicit_forms
 from leafwise.runtime.sampling import sample_configuration

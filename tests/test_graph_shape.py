@@ -10,8 +10,8 @@ import pytest
 import scenes
 from golden_util import assert_golden
 
-from leafwise.compiler.graph_builder import build_graph
-from leafwise.compiler.resolved import Weight
+from leafwise.compiler.project.bind import build_graph
+from leafwise.compiler.resolve.resolved import Weight
 from leafwise.runtime.graph import ConstraintGraph
 
 ONE_ARM, TWO_ARMS = ("ur5",), ("left", "right")

@@ -10,9 +10,11 @@ import lark
 import pytest
 from golden_util import assert_golden
 
-from leafwise.compiler import syntax as st
 from leafwise.compiler.errors import CompileError
-from leafwise.compiler.parser import parse_file, parse_task, task_parser
+from leafwise.compiler.language import BLOCKS, SETTINGS, planner_settings
+from leafwise.compiler.parse import syntax as st
+from leafwise.compiler.parse.parser import parse_file, parse_task, task_parser
+from leafwise.runtime.problem import PlannerSettings
 
 EXAMPLE = """\
 # Pick a box from one spot of a table and place it on another.
@@ -236,6 +238,20 @@ def test_grammar_is_strict_lalr():
     pytest.importorskip("interegular", reason="lark's strict mode needs lark[interegular]")
     grammar = importlib.resources.files("leafwise.grammar").joinpath("task.lark").read_text(encoding="utf-8")
     lark.Lark(grammar, parser="lalr", propagate_positions=True, strict=True)
+
+
+def test_the_blocks_table_names_the_grammars_blocks_in_order():
+    rules = [r.origin.name for r in task_parser().rules if r.origin.name in BLOCKS]
+    assert list(dict.fromkeys(rules)) == list(BLOCKS)
+    assert set(BLOCKS.values()) <= {f.name for f in dataclasses.fields(st.TaskFile)}
+
+
+def test_each_planner_setting_sets_a_field_of_the_runtimes_settings():
+    fields = {f.name: f for f in dataclasses.fields(PlannerSettings)}
+    for setting in SETTINGS.values():
+        assert setting.field in fields and setting.example.startswith(f"{setting.key} ")
+        task = parse_task(f"planner {{\n    {setting.example}\n}}\n", "s.task")
+        assert getattr(planner_settings(task.settings), setting.field) != fields[setting.field].default
 
 
 # ---- mistakes: each one gives a single CompileError, compared with tests/golden/errors/<case>.txt ----

@@ -335,7 +335,7 @@ def test_goal_box_where_the_free_arm_starts_compiles(workdir):
     spec.write_text(task(scene=f"{arm}\n{BOX}", goal="    box on table.top at (-0.38, 0.06)\n    ur5 free"))
     compiled = compile_task(str(spec))
     box = compiled.problem.scene.model.joints[compiled.problem.scene.joint_id("box/root_joint")]
-    q = compiled.resolved.goal_template
+    q = compiled.problem.goal.template
     pairs = CollisionChecker(compiled.problem.scene).colliding_pairs(q)
     assert any("tool0" in a + b for a, b in pairs), "the case no longer tests a goal under the arm"
     assert q[box.idx_q] == pytest.approx(0.5 - 0.38)

@@ -16,7 +16,7 @@ import pinocchio as pin
 import pytest
 import scenes
 
-from leafwise.compiler.projectors import ProjectorFactory
+from leafwise.compiler.project.factory import ProjectorFactory
 from leafwise.runtime.constraints import Kinematics
 from leafwise.runtime.sampling import sample_configuration
 from leafwise.runtime.solver import ConstraintSet, SolverSettings

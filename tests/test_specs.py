@@ -50,14 +50,14 @@ def test_a_goal_can_place_a_mobile_base_and_the_workspace_covers_both_ends(tmp_p
     spec = pr2_door.parent / ".goal_base.task"  # beside specs/affordances, which it imports
     spec.write_text(text, encoding="utf-8")
     try:
-        resolved = compile_task(spec, visuals=False).resolved
+        problem = compile_task(spec, visuals=False).problem
     finally:
         spec.unlink()
-    model = resolved.scene.model
-    j = model.joints[resolved.scene.joint_id("pr2/root_joint")]
+    model = problem.scene.model
+    j = model.joints[problem.scene.joint_id("pr2/root_joint")]
     base = slice(j.idx_q, j.idx_q + 4)  # x, y, cos, sin of a planar joint
-    assert resolved.goal_template[base] == pytest.approx([0.3, 0.9, 0.0, 1.0], abs=1e-12)
-    assert not resolved.goal_free[base].any()
-    assert resolved.goal_free.any()  # the arms stay free
+    assert problem.goal.template[base] == pytest.approx([0.3, 0.9, 0.0, 1.0], abs=1e-12)
+    assert not problem.goal.free[base].any()
+    assert problem.goal.free.any()  # the arms stay free
     lower, upper = model.lowerPositionLimit[base][:2], model.upperPositionLimit[base][:2]
     assert (lower <= [0.1, 0.9]).all() and (upper >= [0.3, 1.25]).all()

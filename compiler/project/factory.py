@@ -1,16 +1,18 @@
-"""Generate the runtime's constraint objects (the projectors' equations), one instance per concept, shared."""
+"""The project stage's factory: a constraint's key (see graph/data.py) → the runtime constraint object (the
+projectors' equations), built once per key and shared."""
 
 from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
 
-from leafwise.runtime.constraints import LockedJoint, Placement, PlacementComplement, RelativePose
+from leafwise.runtime.constraints import Constraint, LockedJoint, Placement, PlacementComplement, RelativePose
 from leafwise.runtime.graph import Grasp
 from leafwise.runtime.polygon import ConvexPolygon
 from leafwise.runtime.scene import Scene, pose_to_se3
 
-from .resolved import GraphSpec
+from ..graph.data import Key
+from ..graph.spec import GraphSpec
 
 
 class ProjectorFactory:
@@ -23,6 +25,20 @@ class ProjectorFactory:
         self.handles = {h.name: h for h in spec.handles}
         self.objects = {o.name: o for o in spec.objects}
         self._cache: dict[tuple, object] = {}
+        self._makers = {
+            "grasp": self.grasp,
+            "grasp complement": self.grasp_complement,
+            "pregrasp": self.pregrasp,
+            "placement": self.placement,
+            "preplacement": self.preplacement,
+            "placement complement": self.placement_complement,
+            "locked": self.locked_joint,
+        }
+
+    def constraint(self, key: Key) -> Constraint:
+        """The constraint a graph state or edge names by `key`: `(kind, *names)`."""
+        kind, *names = key
+        return self._makers[kind](*names)
 
     def _once(self, key: tuple, make):
         if key not in self._cache:
@@ -71,10 +87,6 @@ class ProjectorFactory:
                 f"pregrasp {g}/{h}", *self._frames(g, h), self._shift(h, distance), (True,) * 6
             ),
         )
-
-    def grasp_contacts(self, g: str, h: str) -> set[tuple[str, str]]:
-        gripper, obj = self.grippers[g], self.objects[self.handles[h].object]
-        return {(a, b) for a in gripper.contact_geometries for b in obj.geometries}
 
     def grasp_record(self, g: str, h: str) -> Grasp:
         gripper, handle = self.grippers[g], self.handles[h]
@@ -134,14 +146,9 @@ class ProjectorFactory:
             ),
         )
 
-    def rest_contacts(self, o: str, s: str) -> set[tuple[str, str]]:
-        obj = self.objects[o]
-        return {(a, b) for a in obj.geometries for b in obj.surface(s).geometries}
-
     # -- articulated objects -------------------------------------------------------------------------------
-    def locked_joints(self, o: str) -> tuple[LockedJoint, ...]:
-        model = self.scene.model
-        return tuple(
-            self._once(("locked", j), lambda j=j: LockedJoint(f"locked {j}", model, self.scene.joint_id(j)))
-            for j in self.objects[o].joints
+    def locked_joint(self, j: str) -> LockedJoint:
+        """An articulated object's joint `j` (prefixed name) kept where the leaf has it while not held."""
+        return self._once(
+            ("locked", j), lambda: LockedJoint(f"locked {j}", self.scene.model, self.scene.joint_id(j))
         )

@@ -1,9 +1,9 @@
-"""Parse `.task` text into the frozen tree of `syntax.py`, turning every mistake into a `CompileError`."""
+"""Parse `.task` text into the frozen tree of `syntax.py`, turning every mistake into a `CompileError`; the
+checks that need no other file (units, ranges, repeats) are made here, against the tables of `language.py`."""
 
 from __future__ import annotations
 
 import functools
-import math
 import os
 import re
 from dataclasses import dataclass
@@ -12,22 +12,19 @@ import lark
 from lark import Token, v_args
 from lark.exceptions import UnexpectedInput, VisitError
 
+from ..errors import CompileError, Span, names_hint
+from ..language import (
+    BLOCKS,
+    EDGE_KINDS,
+    JOINT_UNITS,
+    LENGTH_UNITS,
+    PLANNER,
+    PROBABILITIES,
+    SETTINGS,
+)
 from . import syntax as st
-from .errors import CompileError, Span, names_hint
-from .syntax_errors import syntax_error
-
-LENGTH_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
-ANGLE_UNITS = {"rad": 1.0, "deg": math.pi / 180.0}
-TIME_UNITS = {"s": 1.0, "ms": 0.001, "min": 60.0}
-JOINT_UNITS = {**ANGLE_UNITS, **LENGTH_UNITS}  # revolute joints in rad, prismatic ones in m
-EDGE_KINDS = ("transit", "transfer", "grasp", "release")
-SETTINGS = {  # key: (units, whole number?, positive (not only >= 0)?, example)
-    "seed": (None, True, False, "seed 3"),
-    "time_limit": (TIME_UNITS, False, True, "time_limit 30 s"),
-    "iterations": (None, True, True, "iterations 5000"),
-    "step": (None, False, True, "step 0.3"),
-    "adaptive": (None, True, False, "adaptive 1"),  # 1: learn transition probabilities while searching
-}
+from .errors import syntax_error
+from .values import Quantity, Values
 
 
 @functools.cache
@@ -78,22 +75,6 @@ def parse_file(path: str | os.PathLike) -> st.TaskFile:
 
 
 @dataclass(frozen=True)
-class _Quantity:
-    """A number as written, its unit not applied yet."""
-
-    value: float
-    text: str
-    unit: Token | None
-    span: Span
-
-
-@dataclass(frozen=True)
-class _Tuple:
-    items: tuple[_Quantity, ...]
-    span: Span
-
-
-@dataclass(frozen=True)
 class _Block:
     keyword: Token
     items: tuple
@@ -101,82 +82,8 @@ class _Block:
 
 
 @v_args(meta=True)
-class _ToSyntax(lark.Transformer):
+class _ToSyntax(Values):
     """Builds `syntax` nodes bottom-up and checks what needs no other file (units, ranges, repeats)."""
-
-    def __init__(self, text: str, path: str):
-        super().__init__()
-        self.text = text
-        self.path = path
-
-    # -- helpers --
-
-    def _span(self, meta) -> Span:
-        return Span(self.path, meta.line, meta.column, meta.end_line, meta.end_column)
-
-    def _error(self, message: str, span: Span, hint: str | None = None) -> CompileError:
-        return CompileError(message, span, hint, source=self.text)
-
-    def _name(self, token: Token, wildcard: bool = False) -> st.Name:
-        span = self._span(token)
-        if "*" in token and not wildcard:
-            raise self._error(
-                "'*' patterns are only allowed in grasp rules and `lock`", span, "write the full name"
-            )
-        return st.Name(tuple(token.split(".")), span)
-
-    def _number(self, q: _Quantity, units: dict[str, float] | None, what: str) -> st.Number:
-        """`q` in SI units; `units` maps the units allowed here to their scale (None: no unit allowed)."""
-        if q.unit is None:
-            return st.Number(q.value, q.span)
-        unit_span = self._span(q.unit)
-        if units is None:
-            raise self._error(f"{what} takes no unit", unit_span, f"write the bare number: {q.text}")
-        if str(q.unit) not in units:
-            hint = names_hint(f"{what} unit", str(q.unit), units)
-            raise self._error(f"unknown {what} unit '{q.unit}'", unit_span, hint)
-        return st.Number(q.value * units[str(q.unit)], q.span)
-
-    def _numbers(self, tup: _Tuple, units, what: str, labels: str) -> tuple[st.Number, ...]:
-        count = len(labels.split(","))
-        if len(tup.items) != count:
-            message = f"expected {count} numbers ({labels}), got {len(tup.items)}"
-            raise self._error(message, tup.span, f"write ({labels})")
-        return tuple(self._number(q, units, what) for q in tup.items)
-
-    # -- values --
-
-    def quantity(self, meta, children) -> _Quantity:
-        number, unit = children[0], (children[1] if len(children) > 1 else None)
-        value = float(number)
-        if not math.isfinite(value):
-            raise self._error(f"number {number} is too large", self._span(number))
-        return _Quantity(value, str(number), unit, self._span(meta))
-
-    def unit(self, meta, children) -> Token:
-        return children[0]
-
-    def tuple(self, meta, children) -> _Tuple:
-        return _Tuple(tuple(children), self._span(meta))
-
-    def rpy(self, meta, children):
-        return "rpy", self._numbers(children[0], ANGLE_UNITS, "angle", "roll, pitch, yaw")
-
-    def quat(self, meta, children):
-        quat = self._numbers(children[0], None, "a quaternion", "qx, qy, qz, qw")
-        if not any(q.value for q in quat):
-            raise self._error(
-                "a quaternion cannot be zero", children[0].span, "use quat (0, 0, 0, 1) for none"
-            )
-        return "quat", quat
-
-    def yaw(self, meta, children) -> st.Number:
-        return self._number(children[0], ANGLE_UNITS, "angle")
-
-    def pose(self, meta, children) -> st.Pose:
-        xyz = self._numbers(children[0], LENGTH_UNITS, "length", "x, y, z")
-        rotation = dict(children[1:])
-        return st.Pose(xyz, rotation.get("rpy"), rotation.get("quat"), self._span(meta))
 
     # -- scene and goal --
 
@@ -229,7 +136,7 @@ class _ToSyntax(lark.Transformer):
             )
         return st.Probability(None, edge, self._probability(children[1]), self._span(meta))
 
-    def _probability(self, q: _Quantity) -> st.Number:
+    def _probability(self, q: Quantity) -> st.Number:
         number = self._number(q, None, "a probability")
         if not 0.0 <= number.value <= 1.0:
             raise self._error(
@@ -242,14 +149,18 @@ class _ToSyntax(lark.Transformer):
         if key not in SETTINGS:
             hint = names_hint("planner setting", key, SETTINGS)
             raise self._error(f"unknown planner setting '{key}'", self._span(key), hint)
-        units, whole, positive, example = SETTINGS[key]
-        number = self._number(q, units, "time" if units else str(key))
-        if (whole and not number.value.is_integer()) or number.value < 0 or (positive and number.value == 0):
-            kind = f"a {'positive' if positive else 'non-negative'} {'whole ' if whole else ''}number"
-            raise self._error(f"{key} must be {kind}, got {q.text}", q.span, f"write e.g. {example}")
-        if key == "adaptive" and number.value not in (0.0, 1.0):
-            hint = "adaptive 1 learns the probabilities"
-            raise self._error(f"adaptive is 0 or 1, got {q.text}", q.span, hint)
+        s = SETTINGS[key]
+        number = self._number(q, s.units, "time" if s.units else str(key))
+        if (
+            (s.whole and not number.value.is_integer())
+            or number.value < 0
+            or (s.positive and number.value == 0)
+        ):
+            kind = f"a {'positive' if s.positive else 'non-negative'} {'whole ' if s.whole else ''}number"
+            raise self._error(f"{key} must be {kind}, got {q.text}", q.span, f"write e.g. {s.example}")
+        if s.type is bool and number.value not in (0.0, 1.0):
+            hint = f"{s.example} {s.note}"
+            raise self._error(f"{key} is 0 or 1, got {q.text}", q.span, hint)
         return st.Setting(self._name(key), number, self._span(meta))
 
     # -- sections and the file --
@@ -262,11 +173,12 @@ class _ToSyntax(lark.Transformer):
                 )
         return [st.Import(_unquote(token), self._span(token)) for token in children]
 
-    def _block(self, meta, children) -> _Block:
+    def __default__(self, data, children, meta):
+        """A block (its rule is named by its keyword, one of `BLOCKS`): keyword, statements and span."""
+        if data not in BLOCKS:
+            return super().__default__(data, children, meta)
         items = tuple(child for child in children if not isinstance(child, Token))
         return _Block(children[0], items, self._span(meta))
-
-    scene = goal = grasps = probabilities = planner = _block
 
     def start(self, meta, children) -> st.TaskFile:
         imports = [item for child in children if isinstance(child, list) for item in child]
@@ -279,23 +191,14 @@ class _ToSyntax(lark.Transformer):
         self._check_repeats(blocks)
         items = {keyword: block.items for keyword, block in blocks.items()}
         sections = tuple(st.Section(str(b.keyword), b.span) for b in blocks.values())
-        return st.TaskFile(
-            self.path,
-            self.text,
-            tuple(imports),
-            items.get("scene", ()),
-            items.get("goal", ()),
-            items.get("grasps", ()),
-            items.get("probabilities", ()),
-            items.get("planner", ()),
-            sections,
-        )
+        statements = {field: items.get(keyword, ()) for keyword, field in BLOCKS.items()}
+        return st.TaskFile(self.path, self.text, tuple(imports), sections=sections, **statements)
 
     def _check_repeats(self, blocks: dict[str, _Block]) -> None:
         """A planner setting or a probability written twice is a mistake: which one would win?"""
-        keyed = [(f"'{s.key.text}'", s) for s in blocks["planner"].items] if "planner" in blocks else []
-        if "probabilities" in blocks:
-            keyed += [(f"'{p.kind}'" if p.kind else f'"{p.edge}"', p) for p in blocks["probabilities"].items]
+        keyed = [(f"'{s.key.text}'", s) for s in blocks[PLANNER].items] if PLANNER in blocks else []
+        if PROBABILITIES in blocks:
+            keyed += [(f"'{p.kind}'" if p.kind else f'"{p.edge}"', p) for p in blocks[PROBABILITIES].items]
         seen: dict[str, Span] = {}
         for key, item in keyed:
             if key in seen:

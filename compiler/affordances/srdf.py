@@ -10,8 +10,8 @@ from xml.parsers import expat
 
 from pydantic import ValidationError
 
-from .affordances import ContactSurface, Gripper, Handle
-from .errors import CompileError, Span
+from ..errors import CompileError, Span
+from .models import ContactSurface, Gripper, Handle
 
 HPP_APPROACH = (1.0, 0.0, 0.0)  # HPP convention: a gripper comes along the handle's +x
 

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from fnmatch import fnmatchcase
 
-from . import syntax as st
-from .errors import CompileError, names_hint
-from .resolved import GraphSpec, Weight
+from ..errors import CompileError, Span, names_hint
+from ..parse import syntax as st
+from .catalogue import Catalogue
+from .resolved import Weight
 
 
 def _matches(pattern: st.Name, names, kind: str) -> list[str]:
@@ -18,10 +19,9 @@ def _matches(pattern: st.Name, names, kind: str) -> list[str]:
     return found
 
 
-def allowed_pairs(task: st.TaskFile, grippers, handles) -> tuple[tuple[str, str], ...]:
+def allowed_pairs(rules: tuple[st.GraspRule, ...], grippers, handles) -> tuple[tuple[str, str], ...]:
     """All pairs when no rule allows any; otherwise what `allow` rules add, in order, minus what `forbid`
     rules remove (a later rule overrides an earlier one)."""
-    rules = task.rules
     allowed = set() if any(r.allow for r in rules) else {(g, h) for g in grippers for h in handles}
     for rule in rules:
         pairs = {
@@ -33,35 +33,29 @@ def allowed_pairs(task: st.TaskFile, grippers, handles) -> tuple[tuple[str, str]
     return tuple((g, h) for g in grippers for h in handles if (g, h) in allowed)
 
 
-def _models_hint(cat) -> str:
+def _models_hint(cat: Catalogue) -> str:
     models = ", ".join(f"{name} ({item.affordance.kind})" for name, item in cat.loaded.items())
     return f"imported models are: {models}; import a robot whose affordance file has `grippers:`"
 
 
-def graph_spec(task: st.TaskFile, cat, objects) -> GraphSpec:
-    grippers = list(cat.grippers)
-    handles = [h for h, info in cat.handles.items() if any(o.name == info.object for o in objects)]
+def grasp_rules(rules: tuple[st.GraspRule, ...], cat: Catalogue, first_import: Span | None):
+    """The (gripper, handle) pairs the rules allow, in declaration order; a task whose robots have no
+    gripper, or whose rules allow nothing, is a mistake."""
+    grippers, handles = list(cat.grippers), list(cat.handles)
     if not grippers:
-        raise CompileError(
-            "no robot of the task has a gripper",
-            task.imports[0].span if task.imports else None,
-            _models_hint(cat),
-        )
-    allowed = allowed_pairs(task, grippers, handles)
+        raise CompileError("no robot of the task has a gripper", first_import, _models_hint(cat))
+    allowed = allowed_pairs(rules, grippers, handles)
     if not allowed and handles:
-        span = task.rules[-1].span if task.rules else None
         raise CompileError(
             "the grasp rules allow no gripper to hold any handle",
-            span,
+            rules[-1].span if rules else None,
             f"grippers are: {', '.join(grippers)}; handles are: {', '.join(handles)}",
         )
-    kinds = {p.kind: Weight(p.value.value, p.span) for p in task.probabilities if p.kind}
-    edges = {p.edge: Weight(p.value.value, p.span) for p in task.probabilities if p.edge}
-    return GraphSpec(
-        tuple(cat.grippers[g] for g in grippers),
-        tuple(cat.handles[h] for h in handles),
-        tuple(objects),
-        allowed,
-        kinds,
-        edges,
-    )
+    return allowed
+
+
+def weights(probabilities: tuple[st.Probability, ...]) -> tuple[dict[str, Weight], dict[str, Weight]]:
+    """The written weights by edge kind and by transition name."""
+    kinds = {p.kind: Weight(p.value.value, p.span) for p in probabilities if p.kind}
+    edges = {p.edge: Weight(p.value.value, p.span) for p in probabilities if p.edge}
+    return kinds, edges

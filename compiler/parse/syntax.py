@@ -1,10 +1,11 @@
-"""The frozen syntax tree of a `.task` file: what was written, with a span for every part."""
+"""The frozen syntax tree of a `.task` file: what was written, with a span for every part (numbers already
+in SI units). The parse stage's output; nothing in it has been checked against another file."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .errors import Span
+from ..errors import Span
 
 
 @dataclass(frozen=True)
@@ -105,7 +106,7 @@ class GraspRule:
 
 @dataclass(frozen=True)
 class Probability:
-    """`<kind> <p>` (kind among transit, transfer, grasp, release) or `"<edge name>" <p>`."""
+    """`<kind> <p>` (kind among `language.EDGE_KINDS`) or `"<edge name>" <p>`."""
 
     kind: str | None
     edge: str | None
@@ -115,7 +116,7 @@ class Probability:
 
 @dataclass(frozen=True)
 class Setting:
-    """A planner setting: `seed 3`, `time_limit 30 s`, `iterations 5000`, `step 0.3`."""
+    """A planner setting, one of `language.SETTINGS`: `seed 3`, `time_limit 30 s`, ..."""
 
     key: Name
     value: Number
@@ -132,6 +133,10 @@ class Section:
 
 @dataclass(frozen=True)
 class TaskFile:
+    """A parsed `.task` file: its path and text (for spans and messages), the imported affordance files, the
+    statements of each block in the order written (`language.BLOCKS` maps a block's keyword to its field
+    here; a missing block is empty), and where each block was written."""
+
     path: str
     text: str
     imports: tuple[Import, ...]
@@ -141,3 +146,7 @@ class TaskFile:
     probabilities: tuple[Probability, ...]
     settings: tuple[Setting, ...]
     sections: tuple[Section, ...]
+
+    def section(self, keyword: str) -> Span | None:
+        """Where the block `keyword` was written, if it was."""
+        return next((s.span for s in self.sections if s.keyword == keyword), None)

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import yaml
 
-from .affordances import ContactSurface, Environment, Gripper, Handle, Object, Robot
-from .errors import CompileError, Span, names_hint
+from ..errors import CompileError, Span, names_hint
+from .models import ContactSurface, Environment, Gripper, Handle, Object, Robot
 
 KINDS = {"robot": Robot, "object": Object, "environment": Environment}
 ENTRIES = {"grippers": Gripper, "handles": Handle, "contacts": ContactSurface}  # list field -> entry model

@@ -5,7 +5,7 @@ from __future__ import annotations
 import importlib.metadata
 from pathlib import Path
 
-from .errors import names_hint
+from ..errors import names_hint
 
 PACKAGE_SCHEME = "package://"
 

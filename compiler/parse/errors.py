@@ -6,15 +6,14 @@ import lark
 from lark import Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
-from .errors import CompileError, Span, closest
-
-SECTIONS = ("scene", "goal", "grasps", "probabilities", "planner")  # the keywords that open a block
+from ..errors import CompileError, Span, closest
+from ..language import BLOCKS, PLANNER, PROBABILITIES
 
 _WORDS = {"NAME": "a name", "NUMBER": "a number", "STRING": "a quoted string", "_SEP": "a new line"}
 _WORDS_IN = {  # (block, terminal): a word that says what belongs there
-    ("probabilities", "NAME"): "an edge kind",
-    ("probabilities", "STRING"): "a quoted edge name",
-    ("planner", "NAME"): "a setting",
+    (PROBABILITIES, "NAME"): "an edge kind",
+    (PROBABILITIES, "STRING"): "a quoted edge name",
+    (PLANNER, "NAME"): "a setting",
 }
 _HINTS = {
     "NUMBER": "numbers look like 3, -0.25, 1e-3 or 90 deg",
@@ -41,7 +40,7 @@ def syntax_error(err: UnexpectedInput, parser: lark.Lark, text: str, path: str) 
     if token.type == "$END" and block is not None:
         message = f"the '{block[0]}' block is never closed"
         return CompileError(message, _span(path, block[1]), "add '}' after its last statement", text)
-    if token.type == "LBRACE" and block is not None and str(stack[-1]) in SECTIONS:
+    if token.type == "LBRACE" and block is not None and str(stack[-1]) in BLOCKS:
         hint = f"close the '{block[0]}' block (line {block[1].line}) with '}}' before '{stack[-1]}'"
         return CompileError(f"'{stack[-1]}' starts inside another block", _span(path, stack[-1]), hint, text)
     span = _end_span(text, path) if token.type == "$END" else _span(path, token)

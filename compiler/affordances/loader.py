@@ -8,11 +8,11 @@ from pathlib import Path
 import yaml
 from pydantic import ValidationError
 
-from .affordance_errors import ENTRIES, closest_span, readable_error
-from .affordances import AFFORDANCE_ADAPTER, Environment, Object, Robot
-from .errors import CompileError, Span, names_hint
+from ..errors import CompileError, Span, names_hint
+from .models import AFFORDANCE_ADAPTER, Environment, Object, Robot
 from .packages import UnresolvedPath, resolve_path
-from .srdf_tags import read_srdf_tags
+from .srdf import read_srdf_tags
+from .validation import ENTRIES, closest_span, readable_error
 
 
 @dataclass(frozen=True)

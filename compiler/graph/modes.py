@@ -1,0 +1,67 @@
+"""The discrete content of the main states: every assignment of handles to grippers the rules allow, times
+every choice of surface for the free-flying objects left resting; and the states' names."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from itertools import product
+
+from .spec import GraphSpec
+
+Assignment = tuple[tuple[str, str], ...]  # (gripper, handle) pairs in gripper order
+
+
+@dataclass(frozen=True)
+class Mode:
+    """A main state's discrete content: who holds what, and which surface each resting object is on."""
+
+    grasps: Assignment
+    rests: tuple[tuple[str, str], ...]  # (free-flying object, surface) for the objects not held
+
+
+def enumerate_assignments(spec: GraphSpec) -> list[Assignment]:
+    """Every assignment of handles to grippers the rules allow: a gripper holds at most one handle and a
+    handle is held by at most one gripper (the thesis' Fig. 6.1 generalised). Most grasps first."""
+    allowed = {g.name: [h for (gg, h) in spec.allowed if gg == g.name] for g in spec.grippers}
+    out: list[Assignment] = []
+
+    def extend(i: int, taken: tuple[tuple[str, str], ...]) -> None:
+        if i == len(spec.grippers):
+            out.append(taken)
+            return
+        g = spec.grippers[i].name
+        extend(i + 1, taken)
+        for h in allowed[g]:
+            if all(h != hh for _, hh in taken):
+                extend(i + 1, taken + ((g, h),))
+
+    extend(0, ())
+    return sorted(out, key=lambda a: -len(a))
+
+
+def enumerate_modes(spec: GraphSpec) -> list[Mode]:
+    """Each assignment times every choice of surface for the free-flying objects it leaves resting."""
+    handle_object = {h.name: h.object for h in spec.handles}
+    modes = []
+    for a in enumerate_assignments(spec):
+        held = {handle_object[h] for _, h in a}
+        resting = [o for o in spec.objects if not o.articulated and o.name not in held]
+        for choice in product(*[[(o.name, s.name) for s in o.surfaces] for o in resting]):
+            modes.append(Mode(a, tuple(choice)))
+    return modes
+
+
+def state_name(a: Assignment, rests=(), several=frozenset()) -> str:
+    """`free`, `ur5.gripper grasps box.top`, and `box on drawer.inside` for objects with several surfaces."""
+    parts = [f"{g} grasps {h}" for g, h in a] + [f"{o} on {s}" for o, s in rests if o in several]
+    return ", ".join(parts) if parts else "free"
+
+
+def several_surfaces(spec: GraphSpec) -> frozenset[str]:
+    """The objects that may rest on more than one surface: state names say where they rest."""
+    return frozenset(o.name for o in spec.objects if len(o.surfaces) > 1)
+
+
+def rest_state_name(spec: GraphSpec, rests: dict[str, str]) -> str:
+    """The state where nothing is held and each free-flying object rests where `rests` says."""
+    return state_name((), tuple(sorted(rests.items())), several_surfaces(spec))

@@ -1,0 +1,75 @@
+"""What the task language names, each declared once: the blocks of a file, the kinds of edge, the planner
+settings (a table over the runtime's `PlannerSettings`) and the units numbers take. The parser, the syntax
+errors, the graph builder, the settings conversion and the hints all read these tables."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+from leafwise.runtime.problem import PlannerSettings
+
+LENGTH_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
+ANGLE_UNITS = {"rad": 1.0, "deg": math.pi / 180.0}
+TIME_UNITS = {"s": 1.0, "ms": 0.001, "min": 60.0}
+JOINT_UNITS = {**ANGLE_UNITS, **LENGTH_UNITS}  # revolute joints in rad, prismatic ones in m
+
+# The keywords that open a block (in the grammar's order), each with the `TaskFile` field of its statements.
+BLOCKS = {
+    "scene": "scene",
+    "goal": "goal",
+    "grasps": "rules",
+    "probabilities": "probabilities",
+    "planner": "settings",
+}
+SCENE, GOAL, GRASPS, PROBABILITIES, PLANNER = BLOCKS
+
+# The kinds of edge a `probabilities` block may weigh: loops without and with a grasp, grasp and release chains.
+EDGE_KINDS = ("transit", "transfer", "grasp", "release")
+TRANSIT, TRANSFER, GRASP, RELEASE = EDGE_KINDS
+
+
+@dataclass(frozen=True)
+class PlannerSetting:
+    """A `planner { ... }` setting: the key written, the `PlannerSettings` field it sets (its type, int, float
+    or bool, is the field's), the units it takes (None: a bare number), whether 0 is refused, an example and
+    what the example does."""
+
+    key: str
+    field: str
+    units: dict[str, float] | None
+    positive: bool
+    example: str
+    note: str
+
+    @property
+    def type(self) -> type:
+        return type(getattr(PlannerSettings(), self.field))
+
+    @property
+    def whole(self) -> bool:
+        """An int or a bool field takes whole numbers only."""
+        return self.type in (int, bool)
+
+
+# The settings a `planner` block may write, by key: the parser checks a value against its entry, the
+# settings conversion below writes it into `PlannerSettings`, hints list the keys and show the examples.
+SETTINGS = {
+    s.key: s
+    for s in (
+        PlannerSetting("seed", "seed", None, False, "seed 3", "draws other samples"),
+        PlannerSetting("time_limit", "time_limit", TIME_UNITS, True, "time_limit 30 s", "stops the search"),
+        PlannerSetting("iterations", "max_iterations", None, True, "iterations 5000", "stops the search"),
+        PlannerSetting("step", "step", None, True, "step 0.3", "is the longest extension inside a leaf"),
+        PlannerSetting("adaptive", "adaptive", None, False, "adaptive 1", "learns the probabilities"),
+    )
+}
+
+
+def planner_settings(written) -> PlannerSettings:
+    """The `PlannerSettings` of a `planner` block's statements (`syntax.Setting`s, checked by the parser)."""
+    settings = PlannerSettings()
+    for s in written:
+        setting = SETTINGS[s.key.text]
+        settings = replace(settings, **{setting.field: setting.type(s.value.value)})
+    return settings

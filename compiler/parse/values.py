@@ -1,0 +1,108 @@
+"""The values of a `.task` file: numbers with their units applied, tuples of the right length, poses, names;
+the part of the parse tree → syntax tree transformer that every statement shares."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import lark
+from lark import Token, v_args
+
+from ..errors import CompileError, Span, names_hint
+from ..language import ANGLE_UNITS, LENGTH_UNITS
+from . import syntax as st
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A number as written, its unit not applied yet."""
+
+    value: float
+    text: str
+    unit: Token | None
+    span: Span
+
+
+@dataclass(frozen=True)
+class QuantityTuple:
+    items: tuple[Quantity, ...]
+    span: Span
+
+
+@v_args(meta=True)
+class Values(lark.Transformer):
+    """Names, numbers and poses as `syntax` nodes, checked (units, counts, ranges); `text` and `path` are
+    the file's, for spans and messages."""
+
+    def __init__(self, text: str, path: str):
+        super().__init__()
+        self.text = text
+        self.path = path
+
+    def _span(self, meta) -> Span:
+        return Span(self.path, meta.line, meta.column, meta.end_line, meta.end_column)
+
+    def _error(self, message: str, span: Span, hint: str | None = None) -> CompileError:
+        return CompileError(message, span, hint, source=self.text)
+
+    def _name(self, token: Token, wildcard: bool = False) -> st.Name:
+        span = self._span(token)
+        if "*" in token and not wildcard:
+            raise self._error(
+                "'*' patterns are only allowed in grasp rules and `lock`", span, "write the full name"
+            )
+        return st.Name(tuple(token.split(".")), span)
+
+    def _number(self, q: Quantity, units: dict[str, float] | None, what: str) -> st.Number:
+        """`q` in SI units; `units` maps the units allowed here to their scale (None: no unit allowed)."""
+        if q.unit is None:
+            return st.Number(q.value, q.span)
+        unit_span = self._span(q.unit)
+        if units is None:
+            raise self._error(f"{what} takes no unit", unit_span, f"write the bare number: {q.text}")
+        if str(q.unit) not in units:
+            hint = names_hint(f"{what} unit", str(q.unit), units)
+            raise self._error(f"unknown {what} unit '{q.unit}'", unit_span, hint)
+        return st.Number(q.value * units[str(q.unit)], q.span)
+
+    def _numbers(self, tup: QuantityTuple, units, what: str, labels: str) -> tuple[st.Number, ...]:
+        count = len(labels.split(","))
+        if len(tup.items) != count:
+            message = f"expected {count} numbers ({labels}), got {len(tup.items)}"
+            raise self._error(message, tup.span, f"write ({labels})")
+        return tuple(self._number(q, units, what) for q in tup.items)
+
+    # -- values --
+
+    def quantity(self, meta, children) -> Quantity:
+        number, unit = children[0], (children[1] if len(children) > 1 else None)
+        value = float(number)
+        if not math.isfinite(value):
+            raise self._error(f"number {number} is too large", self._span(number))
+        return Quantity(value, str(number), unit, self._span(meta))
+
+    def unit(self, meta, children) -> Token:
+        return children[0]
+
+    def tuple(self, meta, children) -> QuantityTuple:
+        return QuantityTuple(tuple(children), self._span(meta))
+
+    def rpy(self, meta, children):
+        return "rpy", self._numbers(children[0], ANGLE_UNITS, "angle", "roll, pitch, yaw")
+
+    def quat(self, meta, children):
+        quat = self._numbers(children[0], None, "a quaternion", "qx, qy, qz, qw")
+        if not any(q.value for q in quat):
+            raise self._error(
+                "a quaternion cannot be zero", children[0].span, "use quat (0, 0, 0, 1) for none"
+            )
+        return "quat", quat
+
+    def yaw(self, meta, children) -> st.Number:
+        return self._number(children[0], ANGLE_UNITS, "angle")
+
+    def pose(self, meta, children) -> st.Pose:
+        xyz = self._numbers(children[0], LENGTH_UNITS, "length", "x, y, z")
+        rotation = dict(children[1:])
+        return st.Pose(xyz, rotation.get("rpy"), rotation.get("quat"), self._span(meta))

@@ -1,0 +1,78 @@
+"""The imports of a task: its affordance files loaded (each once, each model named once), and what they
+make the scene load: one model per file, the operational frames of its grippers, handles and surfaces."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from leafwise.runtime.scene import FrameSpec, ModelSpec
+
+from ..affordances.loader import LoadedAffordance, load_affordance
+from ..errors import CompileError
+from ..parse import syntax as st
+
+KIND_ORDER = {"robot": 0, "object": 1, "environment": 2}
+IDENTITY = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+
+
+def load_imports(imports: tuple[st.Import, ...], task_path: str) -> dict[str, LoadedAffordance]:
+    """The imported files by model name: robots first, then objects, then environments."""
+    base = Path(task_path).parent
+    loaded: dict[str, LoadedAffordance] = {}
+    files: dict[Path, st.Import] = {}
+    for imp in imports:
+        path = (base / imp.path).resolve()
+        if path in files:
+            first = files[path]
+            spelt = f" as {first.path!r}" if first.path != imp.path else ""
+            raise CompileError(
+                f"{imp.path!r} is imported twice",
+                imp.span,
+                f"it is first imported{spelt} at line {first.span.line}, column {first.span.column}; "
+                "remove one",
+            )
+        files[path] = imp
+        item = load_affordance(base / imp.path, imp.span)
+        name = item.affordance.name
+        if name in loaded:
+            raise CompileError(
+                f"two imported files define a model named {name!r}",
+                imp.span,
+                f"the first is {loaded[name].path}; rename one with `name:`",
+            )
+        loaded[name] = item
+    return dict(sorted(loaded.items(), key=lambda kv: KIND_ORDER[kv[1].affordance.kind]))
+
+
+def model_specs(loaded: dict[str, LoadedAffordance], placements: dict[str, tuple]) -> tuple[ModelSpec, ...]:
+    """One model per file, its root where `placements` (model name → XYZQUAT) puts it."""
+    return tuple(
+        ModelSpec(
+            name,
+            item.affordance.kind,
+            str(item.urdf),
+            str(item.srdf) if item.srdf else None,
+            getattr(item.affordance, "root_joint", "fixed"),
+            placements.get(name, IDENTITY),
+            f"{name}/",
+        )
+        for name, item in loaded.items()
+    )
+
+
+def frame_name(model: str, kind: str, entry: str) -> str:
+    """The operational frame the compiler adds for a model's gripper, handle or contact surface."""
+    return f"{model}/{kind}:{entry}"
+
+
+def frame_specs(loaded: dict[str, LoadedAffordance]) -> tuple[FrameSpec, ...]:
+    frames = []
+    for name, item in loaded.items():
+        a = item.affordance
+        for g in getattr(a, "grippers", ()):
+            frames.append(FrameSpec(frame_name(name, "gripper", g.name), f"{name}/{g.frame}", g.pose))
+        for h in getattr(a, "handles", ()):
+            frames.append(FrameSpec(frame_name(name, "handle", h.name), f"{name}/{h.frame}", h.pose))
+        for c in a.contacts:
+            frames.append(FrameSpec(frame_name(name, "contact", c.name), f"{name}/{c.link}", c.frame()))
+    return tuple(frames)

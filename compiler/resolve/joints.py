@@ -1,0 +1,145 @@
+"""Joint statements: `<model>.<joint> = v` and `<robot> config <name>` (the coordinates they set, the value
+inside the joint's limits), `<robot> free`, and `lock <robot>.<joint pattern>`."""
+
+from __future__ import annotations
+
+import fnmatch
+
+import numpy as np
+import pinocchio as pin
+
+from ..errors import CompileError, names_hint, part_span, written
+from ..parse import syntax as st
+from .models import Models
+from .placements import place_hint
+from .resolved import Lock, SetJoints
+
+
+class Joints:
+    """Resolves the joint statements of a task against `models`; `free_flying`: the free-flying objects."""
+
+    def __init__(self, models: Models, free_flying, text: str):
+        self.models, self.model = models, models.model
+        self.free_flying = list(free_flying)
+        self.text = text
+
+    def set(self, item: st.JointValue | st.RobotConfig) -> SetJoints:
+        """The coordinates a joint value or a named configuration sets."""
+        return self._value(item) if isinstance(item, st.JointValue) else self._named(item)
+
+    def _value(self, item: st.JointValue) -> SetJoints:
+        jid = self.models.joint(item.joint)
+        j, v = self.model.joints[jid], item.value.value
+        if j.nq == 2 and j.nv == 1:
+            return SetJoints(item.span, ((self.model.names[jid], (float(np.cos(v)), float(np.sin(v)))),))
+        if j.nq == 1:
+            lo, hi = self.model.lowerPositionLimit[j.idx_q], self.model.upperPositionLimit[j.idx_q]
+            if not lo - 1e-9 <= v <= hi + 1e-9:
+                raise CompileError(
+                    f"{item.joint.text} = {written(self.text, item.value.span)} is outside the joint's limits",
+                    item.value.span,
+                    f"{item.joint.text} goes from {_limits(j, lo, hi)}",
+                )
+            return SetJoints(item.span, ((self.model.names[jid], (v,)),))
+        if item.joint.parts[0] in self.free_flying:
+            name = item.joint.parts[0]
+            raise CompileError(
+                f"{item.joint.text!r} is the free-flying root of {name!r}: an object is placed on "
+                "a surface, not given a joint value",
+                item.span,
+                place_hint(self.models.loaded, name),
+            )
+        raise CompileError(
+            f"joint {item.joint.text!r} has {j.nq} coordinates: only a joint with one takes a value",
+            item.joint.span,
+            "give values to revolute and prismatic joints",
+        )
+
+    def _named(self, item: st.RobotConfig) -> SetJoints:
+        """`<robot> config <name>`: the SRDF group state's coordinates of every joint of the robot."""
+        name, loaded = item.robot.text, self.models.robot(item.robot)
+        own = pin.buildModelFromUrdf(str(loaded.urdf))
+        if loaded.srdf is not None:
+            pin.loadReferenceConfigurations(own, str(loaded.srdf), False)
+        configs = [entry.key() for entry in own.referenceConfigurations]  # a StdMap: no .keys()
+        if item.config.text not in configs:
+            raise CompileError(
+                f"robot {name!r} has no configuration {item.config.text!r}",
+                item.config.span,
+                names_hint("configuration", item.config.text, configs)
+                if configs
+                else "its SRDF defines no <group_state>; give joint values instead",
+            )
+        ref = own.referenceConfigurations[item.config.text]
+        values = []
+        for jid in range(1, own.njoints):
+            j = own.joints[jid]
+            values.append(
+                (f"{name}/{own.names[jid]}", tuple(float(v) for v in ref[j.idx_q : j.idx_q + j.nq]))
+            )
+        return SetJoints(item.span, tuple(values))
+
+    # -- free and locked joints ----------------------------------------------------------------------------
+    def free(self, item: st.RobotConfig, block: str) -> None:
+        """`<robot> free`: only the goal leaves a robot free, and it names a robot."""
+        if block == "scene":
+            raise CompileError(
+                f"`{item.robot.text} free` belongs in the goal",
+                item.span,
+                f"the scene gives the start: joint values or `{item.robot.text} config <name>`",
+            )
+        self.models.robot(item.robot)
+
+    def locks(self, scene, goal) -> dict[str, Lock]:
+        """Prefixed joint name → the `lock` statement locking it: robot joints of one degree of freedom,
+        matched by name or pattern (`lock baxter.*_finger_joint`); only the scene locks joints."""
+        for item in goal:
+            raise CompileError(
+                "`lock` belongs in the scene",
+                item.span,
+                "a locked joint keeps its start value all through the task: move the line into `scene`",
+            )
+        out: dict[str, Lock] = {}
+        for item in scene:
+            for joint in self._locked(item):
+                out[joint] = Lock(item.joint.text, item.span)
+        return out
+
+    def _locked(self, item: st.Locked) -> list[str]:
+        name = item.joint
+        robot = name.parts[0]
+        self.models.robot(st.Name((robot,), part_span(name, 0)))
+        prefix, joints = f"{robot}/", self.models.joints_of(robot)
+        if len(name.parts) < 2:
+            raise CompileError(
+                f"{robot!r} is a robot, not a joint",
+                name.span,
+                f"write `lock {robot}.<joint>` (or a pattern: `lock {robot}.*_finger_joint`)",
+            )
+        pattern = ".".join(name.parts[1:])
+        one_dof = [j for j in joints if self.model.joints[self.models.scene.joint_id(prefix + j)].nv == 1]
+        matched = [j for j in one_dof if fnmatch.fnmatchcase(j, pattern)]
+        if matched:
+            return [prefix + j for j in matched]
+        if pattern in joints:
+            j = self.model.joints[self.models.scene.joint_id(prefix + pattern)]
+            raise CompileError(
+                f"joint {name.text!r} has {j.nv} degrees of freedom: only a joint with one can be locked",
+                name.span,
+                "lock revolute, prismatic and continuous joints",
+            )
+        raise CompileError(
+            f"robot {robot!r} has no joint {pattern!r}"
+            if "*" not in pattern
+            else f"pattern {pattern!r} matches no joint of {robot!r}",
+            name.span,
+            names_hint("joint", pattern, one_dof),
+        )
+
+
+def _limits(joint, lo: float, hi: float) -> str:
+    """`lo` to `hi` with units: metres for a prismatic joint, degrees and radians for a revolute one."""
+    kind = joint.shortname()
+    if "Prismatic" in kind or kind in ("JointModelPX", "JointModelPY", "JointModelPZ"):
+        return f"{lo:.4g} to {hi:.4g} m"
+    return f"{np.degrees(lo):.4g} to {np.degrees(hi):.4g} deg ({lo:.4g} to {hi:.4g} rad)"

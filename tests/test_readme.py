@@ -10,6 +10,7 @@ import pytest
 
 from leafwise.compiler.compile import compile_task
 from leafwise.compiler.errors import CompileError
+from leafwise.compiler.language import EDGE_KINDS, SETTINGS
 
 ROOT = Path(__file__).parent.parent
 README = (ROOT / "README.md").read_text()
@@ -60,3 +61,9 @@ def test_readme_run_output_is_what_plan_prints(tmp_path: Path, capsys):
         return [re.sub(r"(plan|recording): .*/", r"\1: DIR/", line) for line in text.strip().splitlines()]
 
     assert shape(printed) == shape(shown)
+
+
+def test_readme_language_table_shows_every_planner_setting_and_edge_kind():
+    rows = dict(re.findall(r"^\| `(\w+)` \| (.*) \|$", README, flags=re.M))
+    assert all(f"`{s.example}`" in rows["planner"] for s in SETTINGS.values())
+    assert all(f"`{kind}" in rows["probabilities"] for kind in EDGE_KINDS)

@@ -66,3 +66,20 @@ def test_the_rule_would_catch_the_runtime_importing_the_compiler():
     found = _imports("leafwise.runtime", text)
     assert found == {"leafwise.compiler.compile", "leafwise.runtime.scene"}
     assert _layer("leafwise.compiler.compile") not in ALLOWED["leafwise.runtime"]
+
+
+# the compiler's modules and sub-packages in pipeline order: each imports only those before it (or itself)
+STAGES = ("errors", "language", "affordances", "parse", "resolve", "configure", "graph", "project", "compile")
+STAGES += ("variants",)
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "compiler").rglob("*.py")), ids=lambda p: p.name)
+def test_a_compiler_stage_imports_only_the_stages_before_it(path):
+    parts = path.relative_to(ROOT / "compiler").parts
+    stage = parts[0].removesuffix(".py")
+    if stage == "__init__":
+        return
+    for module in _imports(".".join(["leafwise.compiler", *parts[:-1]]), path.read_text(encoding="utf-8")):
+        if module.startswith("leafwise.compiler."):
+            other = module.split(".")[2]
+            assert STAGES.index(other) <= STAGES.index(stage), f"{path.relative_to(ROOT)} imports {module}"

@@ -16,7 +16,7 @@ import pinocchio as pin
 import pytest
 import scenes
 
-from leafwise.compiler.projectors import ProjectorFactory
+from leafwise.compiler.project.factory import ProjectorFactory
 from leafwise.runtime.constraints.base import Kinematics
 from leafwise.runtime.constraints.solver import ConstraintSet, SolverSettings
 from leafwise.runtime.model.sampling import sample_configuration

@@ -67,3 +67,12 @@ def test_readme_language_table_shows_every_planner_setting_and_edge_kind():
     rows = dict(re.findall(r"^\| `(\w+)` \| (.*) \|$", README, flags=re.M))
     assert all(f"`{s.example}`" in rows["planner"] for s in SETTINGS.values())
     assert all(f"`{kind}" in rows["probabilities"] for kind in EDGE_KINDS)
+
+
+def test_readme_python_example_runs(tmp_path: Path, monkeypatch, capsys):
+    """The 10-line example of the public API plans, writes and verifies the pick-and-place spec."""
+    code = next(body for lang, body in BLOCKS if lang == "python")
+    monkeypatch.chdir(tmp_path)
+    exec(compile(code.replace('"specs/', f'"{ROOT}/specs/'), "README.md", "exec"), {})
+    assert capsys.readouterr().out.splitlines()[-1] == "True ()"
+    assert (tmp_path / "box.plan.json").is_file()

@@ -18,6 +18,7 @@ benchmarks plan through `plan()` so that "compile, override settings, plan" is w
 
 from __future__ import annotations
 
+from leafwise import _API
 from leafwise.compiler.compile import CompiledTask, compile_task
 from leafwise.runtime.plan.reader import read_plan
 from leafwise.runtime.plan.verify import verify_plan
@@ -26,16 +27,7 @@ from leafwise.runtime.search.observer import Observer
 from leafwise.runtime.search.planner import PlanResult
 from leafwise.runtime.search.rrt import ConstrainedRRT
 
-__all__ = [
-    "CompiledTask",
-    "PlanResult",
-    "compile_task",
-    "plan",
-    "plan_file",
-    "read_plan",
-    "verify_plan",
-    "write_plan",
-]
+__all__ = list(_API)  # the names leafwise/__init__.py exports lazily
 
 
 def plan(

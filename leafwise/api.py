@@ -19,10 +19,12 @@ benchmarks plan through `plan()` so that "compile, override settings, plan" is w
 from __future__ import annotations
 
 from leafwise import _API
-from leafwise.compiler.compile import CompiledTask, compile_task
-from leafwise.runtime.plan.reader import read_plan
-from leafwise.runtime.plan.verify import verify_plan
-from leafwise.runtime.plan.writer import plan_to_json, write_plan
+from leafwise.compiler.compile import CompiledTask
+from leafwise.compiler.compile import compile_task as compile_task
+from leafwise.runtime.plan.reader import read_plan as read_plan
+from leafwise.runtime.plan.verify import verify_plan as verify_plan
+from leafwise.runtime.plan.writer import plan_to_json
+from leafwise.runtime.plan.writer import write_plan as write_plan
 from leafwise.runtime.search.observer import Observer
 from leafwise.runtime.search.planner import PlanResult
 from leafwise.runtime.search.rrt import ConstrainedRRT

@@ -24,7 +24,13 @@ ALLOWED = {
     "leafwise.grammar": {"leafwise.errors"},
     "leafwise.runtime": {"leafwise.errors"},
     "leafwise.compiler": {"leafwise.errors", "leafwise.grammar", "leafwise.runtime"},
-    "leafwise.api": {"leafwise.errors", "leafwise.grammar", "leafwise.runtime", "leafwise.compiler"},
+    "leafwise.api": {
+        "leafwise.errors",
+        "leafwise.grammar",
+        "leafwise.runtime",
+        "leafwise.compiler",
+        "leafwise.__init__",
+    },
     "leafwise.sweep": {"leafwise.errors", "leafwise.runtime", "leafwise.compiler", "leafwise.api"},
     "leafwise.cli": {
         "leafwise.errors",
@@ -61,8 +67,13 @@ def _imports(package: str, text: str, prefix: str = "leafwise") -> set[str]:
                 out.add(".".join(base + ([node.module] if node.module else [])))
             else:
                 out.add(node.module or "")
-            if node.module == prefix:  # `from leafwise import api`: the module named
-                out |= {f"{prefix}.{a.name}" for a in node.names}
+            if node.module == prefix:  # `from leafwise import api`: the module named, else the package's own
+                out |= {
+                    f"{prefix}.{a.name}"
+                    if (ROOT / prefix / f"{a.name}.py").is_file()
+                    else f"{prefix}.__init__"
+                    for a in node.names
+                }
     return {m for m in out if m.startswith(prefix) and m != prefix}
 
 

@@ -17,11 +17,9 @@ ROTATION_TOL = 2e-4
 def leafwise_joints(compiled) -> dict:
     """The description of a compiled leafwise task, as bench/hpp/common.py's describe() gives HPP's: a joint
     the goal leaves free has goal None."""
-    from leafwise.runtime.constraints.locked import LockedJoint
-
     p = compiled.problem
     model = p.scene.model
-    locked = {c.idx_q for c in compiled.graph.global_constraints if isinstance(c, LockedJoint) and not c.leaf}
+    locked = {where.start for where in compiled.graph.locked_coordinates()}
     joints = []
     for jid in range(1, model.njoints):
         j, name = model.joints[jid], model.names[jid]

@@ -23,7 +23,7 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     from leafwise.compiler.compile import compile_task
     from leafwise.runtime.plan.writer import plan_to_json  # noqa: F401
-    from leafwise.runtime.search.rrt import ConstrainedRRT as Planner
+    from leafwise.runtime.search.rrt import ConstrainedRRT
 
     t1 = time.perf_counter()
     compiled = compile_task(task, visuals=False)  # as `plan run --no-rrd` (bench/runs.py's run) compiles it
@@ -32,7 +32,9 @@ def main(argv=None) -> int:
 
         print(json.dumps(leafwise_joints(compiled)), flush=True)
         return 0
-    Planner(compiled.problem, compiled.settings)  # builds every edge's solver, as HPP's graph initialize
+    ConstrainedRRT(
+        compiled.problem, compiled.settings
+    )  # builds every edge's solver, as HPP's graph initialize
     t3 = time.perf_counter()
     print(json.dumps({"import_time_s": t1 - t0, "compile_time_s": t3 - t1}), flush=True)
     return 0

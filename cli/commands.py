@@ -11,7 +11,15 @@ from leafwise.errors import PlanFileError, UsageError
 
 from .graph_view import render_dot, render_text
 from .progress import Progress
-from .usage import EXIT_SOLVED, EXIT_UNSOLVED, spec_path
+from .usage import (
+    EXIT_SOLVED,
+    EXIT_UNSOLVED,
+    distinct_outputs,
+    input_file,
+    output_path,
+    positive_seconds,
+    spec_path,
+)
 
 
 def _say(args, text: str) -> None:
@@ -29,31 +37,44 @@ def run(args) -> int:
     from leafwise.runtime.search.observer import Observers
 
     spec = spec_path(args.spec)
-    if args.time_limit is not None and args.time_limit <= 0:
-        raise UsageError(
-            f"--time-limit must be positive, not {args.time_limit:g}", None, "e.g. --time-limit 30"
-        )
+    positive_seconds("--time-limit", args.time_limit, "30")
     if args.iterations is not None and args.iterations <= 0:
         raise UsageError(
             f"--iterations must be positive, not {args.iterations}", None, "e.g. --iterations 5000"
         )
+    if args.seed is not None and args.seed < 0:
+        raise UsageError(
+            f"--seed must be 0 or more, not {args.seed}", None, "seeds are 0 or more, e.g. --seed 1"
+        )
+    out = output_path("--out", args.out or _default_out(spec), spec, f"{spec.stem}.plan.json")
+    rrd = None
+    if not args.no_rrd:
+        rrd = output_path(
+            "--rrd", args.rrd or out.with_suffix("").with_suffix(".rrd"), spec, f"{spec.stem}.rrd"
+        )
+    distinct_outputs(spec, [("--out", out), ("--rrd" if args.rrd else "the recording", rrd)])
     compiled = compile_task(str(spec), visuals=not args.no_rrd).with_settings(
         seed=args.seed,
         time_limit=args.time_limit,
         max_iterations=args.iterations,
         adaptive=True if args.adaptive else None,
     )
-    out = Path(args.out) if args.out else _default_out(spec)
-    rrd = None if args.no_rrd else (Path(args.rrd) if args.rrd else out.with_suffix("").with_suffix(".rrd"))
     recorder = None
     if rrd is not None:
         from leafwise.runtime.recording.recorder import RerunRecorder
 
         recorder = RerunRecorder(str(rrd), task=args.spec)
     progress = Progress() if sys.stderr.isatty() and not args.quiet else None
-    result = plan(compiled, Observers(recorder, progress))
-    data = plan_to_json(compiled.problem, result, args.spec, compiled.resolved.text, compiled.settings.seed)
-    write_plan(out, data)
+    try:
+        result = plan(compiled, Observers(recorder, progress))
+        data = plan_to_json(
+            compiled.problem, result, args.spec, compiled.resolved.text, compiled.settings.seed
+        )
+        write_plan(out, data)
+    except BaseException:  # Ctrl-C, SIGTERM, a fault: no half-written recording left behind
+        if recorder is not None:
+            recorder.discard()
+        raise
     _say(args, _report(result, out, rrd))
     return EXIT_SOLVED if result.solved else EXIT_UNSOLVED
 
@@ -89,12 +110,14 @@ def check(args) -> int:
 
 
 def graph(args) -> int:
-    compiled = compile_task(str(spec_path(args.spec)))
+    spec = spec_path(args.spec)
+    dot = output_path("--dot", args.dot, spec, f"{spec.stem}.dot") if args.dot else None
+    compiled = compile_task(str(spec))
     print(render_text(compiled.graph), end="")
-    if args.dot:
+    if dot is not None:
         from leafwise.runtime.atomic import write_text_atomic
 
-        write_text_atomic(Path(args.dot), render_dot(compiled.graph))
+        write_text_atomic(dot, render_dot(compiled.graph))
     return EXIT_SOLVED
 
 
@@ -124,9 +147,7 @@ def verify(args) -> int:
     from leafwise.runtime.plan.reader import read_plan
     from leafwise.runtime.plan.verify import verify_plan
 
-    path = Path(args.plan)
-    if not path.is_file():
-        raise UsageError(f"no such file: {args.plan}", None, "give a plan file written by `plan SPEC`")
+    path = input_file(args.plan, "a plan file", "give a plan file written by `plan SPEC`")
     data = read_plan(path)  # PlanFileError: not JSON, not a plan, an older format
     compiled = compile_task(str(_task_of(args, data)), visuals=False)
     try:

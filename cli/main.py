@@ -7,13 +7,14 @@ run, check, graph, verify; sweep.py: sweep); those call the library and print, a
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 
 from leafwise.compiler.errors import names_hint
 from leafwise.errors import LeafwiseError, UsageError, UserError
 
 from . import sweep
-from .usage import EXIT_INTERRUPTED, EXIT_USAGE
+from .usage import EXIT_USAGE, Terminated, interrupted_exit
 
 SUBCOMMANDS = ("run", "check", "graph", "verify", "sweep")
 
@@ -83,8 +84,17 @@ def _args(argv: list[str]) -> argparse.Namespace:
     return args
 
 
+def _terminate(signum, frame):
+    raise Terminated
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
+    previous = None
+    try:  # SIGTERM becomes an interruption like Ctrl-C: the same cleanup, one line, exit 143
+        previous = signal.signal(signal.SIGTERM, _terminate)
+    except ValueError:  # not the main thread (main() called from a worker thread): leave SIGTERM alone
+        pass
     try:
         args = _args(argv)
         if args.command == "sweep":
@@ -98,9 +108,15 @@ def main(argv: list[str] | None = None) -> int:
     except LeafwiseError as err:
         print(f"plan: error: {err}", file=sys.stderr)
         return EXIT_USAGE
-    except KeyboardInterrupt:
+    except Terminated as err:
+        print("plan: terminated", file=sys.stderr)
+        return interrupted_exit(err)
+    except KeyboardInterrupt as err:
         print("plan: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
+        return interrupted_exit(err)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ from leafwise.sweep.config import SweepConfig
 from leafwise.sweep.grid import DEFAULT_VALUES
 
 from .progress import SweepProgress
-from .usage import EXIT_INTERRUPTED, spec_path
+from .usage import interrupted_exit, output_folder, positive_seconds, spec_path
 
 EXIT_DONE, EXIT_RUN_ERRORS = 0, 1
 NO_PLOTS = "no plots: matplotlib is not installed (pip install 'leafwise[sweep]')"
@@ -68,10 +68,7 @@ def config(args) -> SweepConfig:
     spec = spec_path(args.spec)
     if args.seeds < 1:
         raise UsageError(f"--seeds must be at least 1, not {args.seeds}", None, "e.g. --seeds 20")
-    if not args.time_limit > 0:
-        raise UsageError(
-            f"--time-limit must be positive, not {args.time_limit:g}", None, "e.g. --time-limit 60"
-        )
+    positive_seconds("--time-limit", args.time_limit, "60")
     jobs = (os.cpu_count() or 1) if args.jobs is None else args.jobs
     if jobs < 1:
         raise UsageError(f"--jobs must be at least 1, not {jobs}", None, "e.g. --jobs 4")
@@ -90,7 +87,7 @@ def config(args) -> SweepConfig:
             None,
             f"e.g. --adaptive --held-out {held}",
         )
-    out = Path(args.out) if args.out else Path.cwd() / f"{spec.stem}.sweep"
+    out = output_folder("--out", args.out or Path.cwd() / f"{spec.stem}.sweep", f"{spec.stem}.sweep")
     return SweepConfig(
         spec, _values(args.values), args.seeds, args.time_limit, args.adaptive, out, jobs, args.cluster, held
     )
@@ -118,9 +115,9 @@ def sweep(args) -> int:
     enabled = sys.stderr.isatty() and not args.quiet
     try:
         outcome = run_sweep(cfg, runs, progress=lambda total: SweepProgress(total, enabled=enabled))
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM
         print(f"\ninterrupted: the runs done are in {runs.path}; the same command resumes", file=sys.stderr)
-        return EXIT_INTERRUPTED
+        return interrupted_exit(err)
     say = (lambda _: None) if args.quiet else print
     say(write_report(cfg, outcome.cells, outcome.held_rows).rstrip())
     plots = write_figures(cfg, outcome.cells)

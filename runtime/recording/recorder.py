@@ -44,8 +44,9 @@ class RerunRecorder(Observer):
     def on_start(self, problem) -> None:
         self.problem = problem
         self.world = World(self.rr, problem)
-        self.rec = self.rr.RecordingStream(self.application_id)
+        self.path.parent.mkdir(parents=True, exist_ok=True)  # as the atomic writer creates the plan's folder
         self._file = PendingFile(self.path)
+        self.rec = self.rr.RecordingStream(self.application_id)
         self.rec.save(str(self._file.temporary), default_blueprint=self._blueprint(solved=False))
         self.world.log(self.rec, problem.q_start)
         self._log_graph()
@@ -96,6 +97,19 @@ class RerunRecorder(Observer):
         self.rec.disconnect()
         self.rec = None
         self._file.commit()
+
+    def discard(self) -> None:
+        """Stop recording and remove the recording's temporary file (an interrupted or failed run leaves no
+        recording behind; safe to call twice, and after `close`, whose recording it leaves)."""
+        rec, self.rec = self.rec, None
+        try:
+            if rec is not None:
+                rec.disconnect()
+        finally:
+            if (
+                self._file is not None
+            ):  # after `close` its temporary is already the recording: nothing to remove
+                self._file.discard()
 
     # -- graph and summary ---------------------------------------------------------------------------------
     def _log_graph(self) -> None:

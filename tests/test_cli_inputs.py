@@ -1,0 +1,169 @@
+"""The command line's own inputs (issue 11): a bad output path, flag or input file is one message, exit 2,
+checked before anything is compiled or planned, and nothing is written; an interrupted run (Ctrl-C, SIGTERM,
+a crash) leaves no plan file and no temporary recording behind."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from leafwise.cli.main import main
+
+SPECS = Path(__file__).resolve().parents[1] / "specs"
+DOOR = SPECS / "door.task"
+SLOW = SPECS / "box_in_drawer.task"  # plans for several seconds
+
+
+def files(root: Path) -> set[Path]:
+    """Every file and folder under `root`, hidden ones included."""
+    return set(root.rglob("*"))
+
+
+@pytest.fixture
+def place(tmp_path, monkeypatch) -> Path:
+    """A folder to run in (the default outputs land there): `d/` and `r.rrd/` folders, `f` a file, `empty.json` an empty
+    file, `door.task` a copy of the spec (so a check that failed would overwrite the copy, not specs/)."""
+    (tmp_path / "d").mkdir()
+    (tmp_path / "r.rrd").mkdir()
+    (tmp_path / "f").write_text("x", encoding="utf-8")
+    (tmp_path / "empty.json").touch()
+    shutil.copy(DOOR, tmp_path / "door.task")
+    monkeypatch.chdir(tmp_path)
+    return tmp_path
+
+
+# (id, command line in `place`, what the message says); DOOR is the spec unless the line names door.task
+CASES = [
+    # output paths
+    ("out_is_a_directory", [DOOR, "--out", "d"], "--out d is a directory, not a file"),
+    ("out_parent_is_a_file", [DOOR, "--out", "f/p.json"], "f is a file, not a folder"),
+    ("out_grandparent_is_a_file", [DOOR, "--out", "f/new/p.json"], "f is a file, not a folder"),
+    ("rrd_is_a_directory", [DOOR, "--rrd", "d"], "--rrd d is a directory, not a file"),
+    ("rrd_parent_is_a_file", [DOOR, "--rrd", "f/r.rrd"], "f is a file, not a folder"),
+    ("default_rrd_is_a_directory", [DOOR, "--out", "r.json"], "--rrd r.rrd is a directory"),
+    ("dot_is_a_directory", ["graph", DOOR, "--dot", "d"], "--dot d is a directory, not a file"),
+    ("dot_parent_is_a_file", ["graph", DOOR, "--dot", "f/g.dot"], "f is a file, not a folder"),
+    ("out_and_rrd_the_same", [DOOR, "--out", "x", "--rrd", "x"], "--rrd x is the same file as --out x"),
+    (
+        "out_is_the_default_rrd",
+        [DOOR, "--out", "p.rrd"],
+        "the recording p.rrd is the same file as --out p.rrd",
+    ),
+    ("out_is_the_spec", ["door.task", "--out", "door.task"], "--out door.task is the spec itself"),
+    ("out_is_the_spec_by_another_path", ["door.task", "--out", "d/../door.task"], "is the spec itself"),
+    ("rrd_is_the_spec", ["door.task", "--rrd", "door.task"], "--rrd door.task is the spec itself"),
+    ("dot_is_the_spec", ["graph", "door.task", "--dot", "door.task"], "--dot door.task is the spec itself"),
+    ("sweep_out_is_a_file", ["sweep", DOOR, "--out", "f"], "--out f is a file, not a folder"),
+    ("sweep_out_parent_is_a_file", ["sweep", DOOR, "--out", "f/sw"], "f is a file, not a folder"),
+    # flags
+    *[
+        (
+            f"time_limit_{v}",
+            [DOOR, "--time-limit", v],
+            f"--time-limit must be positive and finite (seconds), not {v}",
+        )
+        for v in ("nan", "inf", "-1", "0")
+    ],
+    *[
+        (
+            f"sweep_time_limit_{v}",
+            ["sweep", DOOR, "--out", "sw", f"--time-limit={v}"],
+            "--time-limit must be positive",
+        )
+        for v in ("nan", "inf", "-inf", "0")
+    ],
+    ("seed_negative", [DOOR, "--seed", "-1"], "--seed must be 0 or more, not -1"),
+    ("iterations_0", [DOOR, "--iterations", "0"], "--iterations must be positive, not 0"),
+    ("iterations_negative", [DOOR, "--iterations", "-5"], "--iterations must be positive, not -5"),
+    # input files
+    ("verify_a_directory", ["verify", "d"], "d: a directory, not a plan file"),
+    (
+        "verify_dev_null",
+        ["verify", os.devnull],
+        f"{os.devnull}: a device, a pipe or a socket, not a plan file",
+    ),
+    ("verify_an_empty_file", ["verify", "empty.json"], "empty.json: an empty file, not a plan file"),
+    ("spec_is_a_directory", ["d"], "d: a directory, not a .task file"),
+    ("check_spec_is_a_directory", ["check", "d"], "d: a directory, not a .task file"),
+]
+
+
+@pytest.mark.parametrize("argv, message", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
+def test_a_bad_input_is_one_message_exit_2_and_writes_nothing(capsys, place, argv, message):
+    before = files(place)
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    assert code == 2, err
+    assert "Traceback" not in err + out
+    assert err.startswith("leafwise: error: ") and message in err and "\n  hint: " in err
+    assert files(place) == before  # no plan, no recording, no temporary file, no folder
+    assert (place / "door.task").read_bytes() == DOOR.read_bytes()
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into a read-only folder")
+@pytest.mark.parametrize("flag", ["--out", "--rrd"])
+def test_an_unwritable_folder_is_refused_before_planning(capsys, place, flag):
+    locked = place / "locked"
+    locked.mkdir(mode=0o500)
+    try:
+        before = files(place)
+        assert main([str(DOOR), flag, str(locked / "new" / "x")]) == 2
+        err = capsys.readouterr().err
+        assert "permission denied" in err and "hint:" in err and "Traceback" not in err
+        assert files(place) == before
+    finally:
+        locked.chmod(0o700)
+
+
+def test_a_missing_output_folder_is_created(capsys, place):
+    code = main([str(DOOR), "--out", "new/deeper/p.json", "--rrd", "other/r.rrd", "--quiet"])
+    assert code in (0, 1), capsys.readouterr().err
+    assert (place / "new/deeper/p.json").is_file() and (place / "other/r.rrd").is_file()
+    assert not [p for p in files(place) if p.name.endswith(".tmp")]
+
+
+def test_a_crash_while_planning_leaves_no_temporary_recording(place, monkeypatch):
+    import leafwise.api
+
+    def crash(compiled, observer):
+        observer.on_start(compiled.problem)  # the recording has started
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr(leafwise.api, "plan", crash)
+    with pytest.raises(RuntimeError, match="boom"):
+        main([str(DOOR), "--out", "o/p.json", "--rrd", "o/r.rrd", "--quiet"])
+    assert not [p for p in files(place / "o") if p.is_file()]  # no .r.rrd.*.tmp, no plan, no recording
+
+
+@pytest.mark.parametrize(
+    "sig, code, line",
+    [(signal.SIGINT, 130, "plan: interrupted"), (signal.SIGTERM, 143, "plan: terminated")],
+    ids=["sigint", "sigterm"],
+)
+def test_a_signal_while_planning_exits_cleanly_and_leaves_nothing(tmp_path, sig, code, line):
+    folder = tmp_path / "o"
+    command = [sys.executable, "-m", "leafwise.cli.main", str(SLOW), "--time-limit", "60"]
+    command += ["--out", str(folder / "p.json"), "--rrd", str(folder / "r.rrd"), "--quiet"]
+    proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 10
+        while not list(folder.glob(".r.rrd.*.tmp")) and time.monotonic() < deadline and proc.poll() is None:
+            time.sleep(0.05)  # until the recording has started: the planner is searching
+        assert proc.poll() is None, "the spec planned too fast to be interrupted"
+        time.sleep(0.5)
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=10)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == code, err
+    assert err.strip() == line and "Traceback" not in err
+    assert not [p for p in files(folder) if p.is_file()]  # no plan, no recording, no temporary file

@@ -125,6 +125,8 @@ def _task_of(args, data: dict) -> Path:
     """The task a plan is checked against: --task, else the plan's `task_file`, else its `task`."""
     import hashlib
 
+    if args.task:  # a directory, a device or a missing file is said as such
+        spec_path(args.task)
     given = args.task or data.get("task_file") or data.get("task")
     path = Path(str(given)) if given else None
     if path is None or not path.is_file():

@@ -28,13 +28,15 @@ def files(root: Path) -> set[Path]:
 
 @pytest.fixture
 def place(tmp_path, monkeypatch) -> Path:
-    """A folder to run in (the default outputs land there): `d/` and `r.rrd/` folders, `f` a file, `empty.json` an empty
-    file, `door.task` a copy of the spec (so a check that failed would overwrite the copy, not specs/)."""
+    """A folder to run in (the default outputs land there): `d/` and `r.rrd/` folders, `f` a file,
+    `empty.json` an empty file, `plan.json` the start of a plan, `door.task` a copy of the spec (so a check
+    that failed would overwrite the copy, not specs/)."""
     (tmp_path / "d").mkdir()
     (tmp_path / "r.rrd").mkdir()
     (tmp_path / "f").write_text("x", encoding="utf-8")
     (tmp_path / "empty.json").touch()
     shutil.copy(DOOR, tmp_path / "door.task")
+    (tmp_path / "plan.json").write_text('{"format": "leafwise.plan/2"}', encoding="utf-8")
     monkeypatch.chdir(tmp_path)
     return tmp_path
 
@@ -90,6 +92,11 @@ CASES = [
         f"{os.devnull}: a device, a pipe or a socket, not a plan file",
     ),
     ("verify_an_empty_file", ["verify", "empty.json"], "empty.json: an empty file, not a plan file"),
+    (
+        "verify_task_is_a_directory",
+        ["verify", "plan.json", "--task", "d"],
+        "d: a directory, not a .task file",
+    ),
     ("spec_is_a_directory", ["d"], "d: a directory, not a .task file"),
     ("check_spec_is_a_directory", ["check", "d"], "d: a directory, not a .task file"),
 ]

@@ -5,10 +5,54 @@ the spans and source text that messages quote."""
 from __future__ import annotations
 
 import difflib
+import os
+import stat
 
 from leafwise.errors import CompileError, LeafwiseError, Span
 
-__all__ = ["CompileError", "LeafwiseError", "Span", "closest", "names_hint", "part_span", "written"]
+__all__ = [
+    "MAX_FILE_BYTES",
+    "CompileError",
+    "LeafwiseError",
+    "Span",
+    "closest",
+    "names_hint",
+    "part_span",
+    "read_limited",
+    "written",
+]
+
+MAX_FILE_BYTES = 1_000_000  # a .task file or an affordance file: larger is refused, unread
+
+
+def read_limited(path: str | os.PathLike, what: str, span: Span | None = None) -> str:
+    """The UTF-8 text of the regular file `path` (a `what`: "task file", "affordance file"), at most
+    MAX_FILE_BYTES: a device, a pipe or a larger file is a CompileError at `span`, checked before reading.
+    OSError (FileNotFoundError, IsADirectoryError, ...) and UnicodeDecodeError pass to the caller."""
+    info = os.stat(path)
+    if stat.S_ISDIR(info.st_mode):
+        raise IsADirectoryError(21, "Is a directory", str(path))
+    if not stat.S_ISREG(info.st_mode):
+        raise CompileError(
+            f"'{os.fspath(path)}' is not a regular file (a device, a pipe or a socket)",
+            span,
+            f"give the path of the {what} itself, saved on disk",
+        )
+    if info.st_size > MAX_FILE_BYTES:
+        raise CompileError(_too_large(path, what, info.st_size), span, _LIMIT_HINT)
+    with open(path, encoding="utf-8", newline="") as file:
+        text = file.read(MAX_FILE_BYTES + 1)  # a file that grew since: still bounded
+    if len(text) > MAX_FILE_BYTES:
+        raise CompileError(_too_large(path, what, None), span, _LIMIT_HINT)
+    return text
+
+
+_LIMIT_HINT = f"the limit is {MAX_FILE_BYTES // 1_000_000} MB; is this the file you meant?"
+
+
+def _too_large(path, what: str, size: int | None) -> str:
+    size_text = f" ({size / 1e6:.3g} MB)" if size is not None else ""
+    return f"{what} '{os.fspath(path)}' is too large{size_text}"
 
 
 def closest(name: str, candidates, n: int = 6) -> list[str]:

@@ -79,8 +79,8 @@ def on_surface(obj, surface, x, y, yaw=None):
     return ("OnSurface", {"object": obj, "surface": surface, "x": x, "y": y, "yaw": yaw})
 
 
-def joint(name, value):
-    return ("JointValue", {"joint": name, "value": round(value, 12)})
+def joint(name, value, kind=None):
+    return ("JointValue", {"joint": name, "value": round(value, 12), "kind": kind})
 
 
 def robot(name, config):
@@ -102,7 +102,7 @@ def test_example_parses_into_the_expected_tree():
     )
     assert plain(task.goal) == (
         on_surface("box", "table.top", 0.1, 0.2),
-        joint("door.hinge", 70 * DEG),
+        joint("door.hinge", 70 * DEG, "angle"),
         robot("ur5", None),
         robot("ur5", "home"),
     )

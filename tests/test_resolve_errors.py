@@ -113,6 +113,7 @@ BOX_BAD_FRAME = affordance("box", **{"    frame: box\n": "    frame: boxx\n"})
 # the UR5's base hangs 3 cm over the table top, so a box at (-0.2, 0) on the table is inside the base
 ARM_OVER_TABLE = ARM.replace("ur5 at (0, 0, 0.75)", "ur5 at (0.3, 0, 0.78)")
 NO_GOAL = f"{PICK_IMPORTS}\n\nscene {{\n{ARM}\n{BOX}\n}}\n"
+CABINET = affordance("cabinet")
 
 GOLDEN_CASES = {
     # names
@@ -207,6 +208,33 @@ GOLDEN_CASES = {
         task(more='probabilities {\n    "transit" 0\n    "ur5.gripper grasps box.top" 0\n}'),
     ),
     # collisions at the start point at the scene block, in the goal at the goal block
+    # units of the wrong kind: a joint takes the unit kind of its joint (angle: revolute, length: prismatic)
+    "length_for_a_revolute_joint": (task(scene=f"{ARM}\n    ur5.wrist_3_joint = 90 cm\n{BOX}"),),
+    "metres_for_a_door_hinge": (task(imports=DOOR_IMPORTS, scene=DOOR_SCENE, goal="    door.hinge = 1 m"),),
+    "angle_for_a_prismatic_joint": (
+        task(
+            imports=DOOR_IMPORTS + ', "more/cabinet.yaml"', scene=f"{DOOR_SCENE}\n    cabinet.slide = 10 deg"
+        ),
+        {"cabinet.yaml": CABINET},
+    ),
+    "millimetres_in_the_goal_for_an_arm_joint": (
+        task(goal="    box on table.top at (-0.1, 0.25)\n    ur5.elbow_joint = 5 mm"),
+    ),
+    # contradictions: a second value for what a block already set
+    "joint_set_twice_in_the_scene": (task(scene=f"{ARM}\n    ur5.elbow_joint = 80 deg\n{BOX}"),),
+    "joint_set_twice_in_the_goal": (
+        task(imports=DOOR_IMPORTS, scene=DOOR_SCENE, goal="    door.hinge = 60 deg\n    door.hinge = 30 deg"),
+    ),
+    "joint_set_twice_to_the_same_value": (task(scene=f"{ARM}\n    ur5.wrist_1_joint = -90 deg\n{BOX}"),),
+    "object_with_two_goals": (task(goal=f"{GOAL}\n    box on table.top at (0.1, 0.25)"),),
+    "object_with_two_goals_on_different_surfaces": (
+        task(
+            imports=PICK_IMPORTS + ', "more/table2.yaml"',
+            scene=f"{ARM}\n    table2 at (0.5, 0.8, 0)\n{BOX}",
+            goal=f"{GOAL}\n    box on table2.top at (0, 0)",
+        ),
+        {"table2.yaml": TABLE2},
+    ),
     "start_box_inside_the_robot": (task(scene=f"{ARM_OVER_TABLE}\n    box on table.top at (-0.2, 0)"),),
     "start_robot_inside_the_table": (
         task(scene=ARM.replace("ur5 at (0, 0, 0.75)", "ur5 at (0.5, 0, 0.5)") + "\n" + BOX),

@@ -8,7 +8,7 @@ from pathlib import Path
 import yaml
 from pydantic import ValidationError
 
-from ..errors import CompileError, Span, names_hint
+from ..errors import CompileError, Span, names_hint, read_limited
 from .models import AFFORDANCE_ADAPTER, Environment, Object, Robot
 from .packages import UnresolvedPath, resolve_path
 from .srdf import read_srdf_tags
@@ -49,7 +49,7 @@ def load_affordance(path: Path, span: Span | None = None) -> LoadedAffordance:
 
 def _read(path: Path, span: Span | None) -> str:
     try:
-        return path.read_text(encoding="utf-8")
+        return read_limited(path, "affordance file", span)
     except FileNotFoundError as err:
         folder = path.parent
         if folder.is_dir():
@@ -69,14 +69,57 @@ def _read(path: Path, span: Span | None) -> str:
 # ---- YAML with positions -------------------------------------------------------------------------
 
 
+MAX_DEPTH = 50  # nested mappings and lists; the deepest of specs/affordances is 5
+
+
+class _Loader(yaml.SafeLoader):
+    """PyYAML's safe loader without aliases and with bounded nesting: each node is composed once, so
+    composing and walking take the time of the text (no "billion laughs"), and recursion stays shallow."""
+
+    def __init__(self, text: str, path: str):
+        super().__init__(text)
+        self.text, self.path, self.depth = text, path, 0
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise CompileError(
+                "YAML aliases (`*name`) are not allowed in an affordance file",
+                self._mark(event.start_mark, event.end_mark),
+                "write the value out where it is used (anchors, aliases and `<<` merges are refused)",
+                self.text,
+            )
+        self.depth += 1
+        try:
+            if self.depth > MAX_DEPTH:
+                event = self.peek_event()
+                raise CompileError(
+                    f"YAML nested more than {MAX_DEPTH} levels deep",
+                    self._mark(event.start_mark, None),
+                    "an affordance file needs a few levels: kind, grippers, a gripper, its pose",
+                    self.text,
+                )
+            return super().compose_node(parent, index)
+        finally:
+            self.depth -= 1
+
+    def _mark(self, start, end) -> Span:
+        if end is None or end.line != start.line:
+            return Span(self.path, start.line + 1, start.column + 1)
+        return Span(self.path, start.line + 1, start.column + 1, end.line + 1, end.column + 1)
+
+
 def _compose(text: str, path: str) -> tuple[object, dict[tuple, Span], dict[tuple, Span]]:
     """The file's data and, for each key path, the span of its value and of its key."""
+    loader = _Loader(text, path)
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
+        node = loader.get_single_node()
+        data = loader.construct_document(node) if node is not None else None
     except yaml.MarkedYAMLError as err:
         problem = f"{err.problem} ({err.context})" if err.context else str(err.problem)
         raise CompileError(f"invalid YAML: {problem}", _mark_span(err, text, path), source=text) from err
+    finally:
+        loader.dispose()
     spans: dict[tuple, Span] = {}
     key_spans: dict[tuple, Span] = {}
     if node is None or not isinstance(node, yaml.MappingNode):

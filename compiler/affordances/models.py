@@ -24,29 +24,32 @@ PLANARITY_TOLERANCE = 1e-6  # accepted distance to the polygon's plane, relative
 
 
 def _normalised_pose(pose: tuple[float, ...]) -> tuple[float, ...]:
-    norm = math.sqrt(sum(c * c for c in pose[3:]))
+    norm = math.hypot(*pose[3:])  # no overflow to inf for huge components
     if abs(norm - 1.0) > QUATERNION_TOLERANCE:
         raise ValueError(f"quaternion is not normalised (norm {norm:.6g})")
     return tuple(pose[:3]) + tuple(c / norm for c in pose[3:])
 
 
 def _unit_direction(vector: tuple[float, float, float]) -> tuple[float, float, float]:
-    norm = math.sqrt(sum(c * c for c in vector))
+    norm = math.hypot(*vector)
     if norm < 1e-9:
         raise ValueError("direction must not be zero")
     return tuple(c / norm for c in vector)
 
 
+Finite = Annotated[float, Field(allow_inf_nan=False)]  # `.nan`, `.inf`, `1e400`: an error, not a value
 Pose = Annotated[
-    tuple[float, float, float, float, float, float, float],
+    tuple[Finite, Finite, Finite, Finite, Finite, Finite, Finite],
     AfterValidator(_normalised_pose),
     Field(description="[x, y, z, qx, qy, qz, qw]: translation [m] then unit quaternion (pinocchio XYZQUAT)"),
 ]
-Direction = Annotated[tuple[float, float, float], AfterValidator(_unit_direction)]
+Direction = Annotated[tuple[Finite, Finite, Finite], AfterValidator(_unit_direction)]
 Mask = tuple[bool, bool, bool, bool, bool, bool]  # constrained rows: translation x y z, rotation x y z
-Point = tuple[float, float, float]  # [m]
+Point = tuple[Finite, Finite, Finite]  # [m]
 Name = Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_\-]*$", description="an identifier")]
-Clearance = Annotated[float, Field(ge=0.0, description="[m] distance kept at pregrasp or preplace")]
+Clearance = Annotated[
+    float, Field(ge=0.0, allow_inf_nan=False, description="[m] distance kept at pregrasp or preplace")
+]
 
 _FROZEN = ConfigDict(extra="forbid", frozen=True)
 
@@ -76,7 +79,7 @@ class Handle(BaseModel):
         description="unit direction, in the handle frame, the gripper moves along to grasp"
     )
     mask: Mask = Field(default=(True,) * 6, description="constrained rows: translation xyz, rotation xyz")
-    offset: float = Field(
+    offset: Finite = Field(
         default=0.0, description="[m] gripper held this far before the handle along approach"
     )
 

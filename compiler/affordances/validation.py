@@ -101,7 +101,8 @@ def _describe(error: dict, loc: tuple, data, kind: str | None) -> tuple[str, str
 def _phrase(error: dict) -> str:
     """pydantic's message for `error`, reworded for an affordance file's author."""
     given = error.get("input")
-    shown = f"'{given}'" if isinstance(given, str) else yaml.safe_dump(given, default_flow_style=True).strip()
+    dumped = yaml.safe_dump(given, default_flow_style=True).strip().removesuffix("...").strip()
+    shown = f"'{given}'" if isinstance(given, str) else dumped
     phrases = {
         "float_parsing": "should be a number",
         "float_type": "should be a number",
@@ -113,6 +114,7 @@ def _phrase(error: dict) -> str:
         "model_type": "should be a mapping of keys",
         "dict_type": "should be a mapping of keys",
         "string_pattern_mismatch": "is not a name",
+        "finite_number": "should be a finite number",
         "greater_than_equal": f"should be >= {error.get('ctx', {}).get('ge')}",
     }
     if error["type"] in phrases:

@@ -12,8 +12,9 @@ import lark
 from lark import Token, v_args
 from lark.exceptions import UnexpectedInput, VisitError
 
-from ..errors import CompileError, Span, names_hint
+from ..errors import CompileError, Span, names_hint, read_limited
 from ..language import (
+    ANGLE_UNITS,
     BLOCKS,
     EDGE_KINDS,
     JOINT_UNITS,
@@ -52,8 +53,7 @@ def parse_task(text: str, path: str) -> st.TaskFile:
 def parse_file(path: str | os.PathLike) -> st.TaskFile:
     """The syntax tree of the `.task` file at `path`."""
     try:
-        with open(path, encoding="utf-8", newline="") as file:
-            text = file.read()
+        text = read_limited(path, "task file")
     except FileNotFoundError as err:
         raise CompileError(
             f"no such task file '{path}'", hint="check the path and the current directory"
@@ -97,8 +97,11 @@ class _ToSyntax(Values):
         return st.OnSurface(self._name(obj), self._name(surface), x, y, yaw, self._span(meta))
 
     def joint_value(self, meta, children) -> st.JointValue:
-        value = self._number(children[1], JOINT_UNITS, "joint")
-        return st.JointValue(self._name(children[0]), value, self._span(meta))
+        quantity = children[1]
+        value = self._number(quantity, JOINT_UNITS, "joint")
+        unit = str(quantity.unit) if quantity.unit is not None else None
+        kind = None if unit is None else "angle" if unit in ANGLE_UNITS else "length"
+        return st.JointValue(self._name(children[0]), value, self._span(meta), kind)
 
     def robot_free(self, meta, children) -> st.RobotConfig:
         return st.RobotConfig(self._name(children[0]), None, self._span(meta))

@@ -67,11 +67,12 @@ class OnSurface:
 
 @dataclass(frozen=True)
 class JointValue:
-    """`<model>.<joint> = value` (rad or m)."""
+    """`<model>.<joint> = value` (rad or m); `kind`: "angle" or "length" as its unit says, None when bare."""
 
     joint: Name
     value: Number
     span: Span
+    kind: str | None = None
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,8 @@ from ..errors import CompileError, Span, names_hint
 from ..language import ANGLE_UNITS, LENGTH_UNITS
 from . import syntax as st
 
+QUATERNION_MIN_NORM = 1e-9  # a quaternion is normalised; one shorter than this is written by mistake
+
 
 @dataclass(frozen=True)
 class Quantity:
@@ -64,7 +66,10 @@ class Values(lark.Transformer):
         if str(q.unit) not in units:
             hint = names_hint(f"{what} unit", str(q.unit), units)
             raise self._error(f"unknown {what} unit '{q.unit}'", unit_span, hint)
-        return st.Number(q.value * units[str(q.unit)], q.span)
+        value = q.value * units[str(q.unit)]
+        if not math.isfinite(value):  # 1e308 min
+            raise self._error(f"number {q.text} {q.unit} is too large", q.span)
+        return st.Number(value, q.span)
 
     def _numbers(self, tup: QuantityTuple, units, what: str, labels: str) -> tuple[st.Number, ...]:
         count = len(labels.split(","))
@@ -93,9 +98,11 @@ class Values(lark.Transformer):
 
     def quat(self, meta, children):
         quat = self._numbers(children[0], None, "a quaternion", "qx, qy, qz, qw")
-        if not any(q.value for q in quat):
+        norm = math.hypot(*(q.value for q in quat))
+        if norm < QUATERNION_MIN_NORM:  # (1e-200, 0, 0, 0) has no direction to normalise: not the identity
+            shown = f" (its norm is {norm:.3g})" if norm else ""
             raise self._error(
-                "a quaternion cannot be zero", children[0].span, "use quat (0, 0, 0, 1) for none"
+                f"a quaternion cannot be zero{shown}", children[0].span, "use quat (0, 0, 0, 1) for none"
             )
         return "quat", quat
 

@@ -30,6 +30,8 @@ class Joints:
     def _value(self, item: st.JointValue) -> SetJoints:
         jid = self.models.joint(item.joint)
         j, v = self.model.joints[jid], item.value.value
+        if j.nv == 1:
+            self._check_kind(item, j)
         if j.nq == 2 and j.nv == 1:
             return SetJoints(item.span, ((self.model.names[jid], (float(np.cos(v)), float(np.sin(v)))),))
         if j.nq == 1:
@@ -53,6 +55,20 @@ class Joints:
             f"joint {item.joint.text!r} has {j.nq} coordinates: only a joint with one takes a value",
             item.joint.span,
             "give values to revolute and prismatic joints",
+        )
+
+    def _check_kind(self, item: st.JointValue, joint) -> None:
+        """A revolute or continuous joint takes an angle, a prismatic one a length: `90 cm` is not 0.9 rad."""
+        kind = "length" if _prismatic(joint) else "angle"
+        if item.kind is None or item.kind == kind:
+            return
+        what, wanted, units, bare = _JOINT_KINDS[kind]
+        given = _JOINT_KINDS[item.kind][1]
+        raise CompileError(
+            f"{item.joint.text} = {written(self.text, item.value.span)}: a {what} joint takes {wanted}, "
+            f"not {given}",
+            item.value.span,
+            f"{item.joint.text} is a {what} joint: write its value in {units} (a bare number is in {bare})",
         )
 
     def _named(self, item: st.RobotConfig) -> SetJoints:
@@ -137,9 +153,19 @@ class Joints:
         )
 
 
+_JOINT_KINDS = {  # the unit kind a joint takes: its joint kind, the words, the units, a bare number's unit
+    "angle": ("revolute", "an angle", "deg or rad", "radians"),
+    "length": ("prismatic", "a length", "m, cm or mm", "metres"),
+}
+
+
+def _prismatic(joint) -> bool:
+    kind = joint.shortname()
+    return "Prismatic" in kind or kind in ("JointModelPX", "JointModelPY", "JointModelPZ")
+
+
 def _limits(joint, lo: float, hi: float) -> str:
     """`lo` to `hi` with units: metres for a prismatic joint, degrees and radians for a revolute one."""
-    kind = joint.shortname()
-    if "Prismatic" in kind or kind in ("JointModelPX", "JointModelPY", "JointModelPZ"):
+    if _prismatic(joint):
         return f"{lo:.4g} to {hi:.4g} m"
     return f"{np.degrees(lo):.4g} to {np.degrees(hi):.4g} deg ({lo:.4g} to {hi:.4g} rad)"

@@ -3,6 +3,8 @@ mobile robot's base starts; in the goal, where a mobile robot's base ends. And t
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pinocchio as pin
 
@@ -35,13 +37,13 @@ def place_hint(loaded, name: str) -> str:
     return f"write `{name} on <surface> at (x, y)`; " + names_hint("surface", name, surfaces)
 
 
-def once(first: dict, name: str, item, text: str) -> None:
-    """Record where `name` is placed; a second placement is a mistake (which one would win?)."""
+def once(first: dict, name: str, item, text: str, block: str = "scene") -> None:
+    """Record where `name` is placed in `block`; a second placement is a mistake (which one would win?)."""
     if name in first:
         span = first[name].span
         written = text.splitlines()[span.line - 1].strip()
         raise CompileError(
-            f"{name!r} is placed twice in the scene",
+            f"{name!r} is placed twice in the {block}",
             item.span,
             f"it is first placed at line {span.line}: `{written}`; keep one",
         )
@@ -105,8 +107,9 @@ def goal_pose(item: st.Placed, mobile: dict[str, str]) -> SetJoints:
 def pose_of(pose: st.Pose) -> tuple[float, ...]:
     xyz = np.array([n.value for n in pose.xyz])
     if pose.quat is not None:
-        quat = pin.Quaternion(*(n.value for n in pose.quat[3:]), *(n.value for n in pose.quat[:3]))
-        quat.normalize()
+        q = [n.value for n in pose.quat]
+        norm = math.hypot(*q)  # the parser refused a norm near zero; hypot cannot overflow on (1e200, ...)
+        quat = pin.Quaternion(q[3] / norm, q[0] / norm, q[1] / norm, q[2] / norm)
         rotation = quat.matrix()
     elif pose.rpy is not None:
         rotation = pin.rpy.rpyToMatrix(*(n.value for n in pose.rpy))

@@ -261,6 +261,44 @@ MISTAKES = {
     "unknown_root_joint": (ROBOT_HEAD + "root_joint: floating\n", (4, 13)),
     "yaml_syntax": (ROBOT_HEAD + "grippers: [{name: g\n", (4, 20)),
     "missing_urdf_file": (ROBOT_HEAD, (3, 7)),
+    # numbers that are not numbers, directions and rotations that are not any
+    "nan_in_a_pose": (
+        ROBOT_HEAD + "grippers:\n  - {name: g, frame: f, pose: [0, .nan, 0, 0, 0, 0, 1]}\n",
+        (5, 35),
+    ),
+    "infinite_clearance": (
+        ROBOT_HEAD + "grippers:\n  - name: g\n    frame: f\n    clearance: .inf\n",
+        (7, 16),
+    ),
+    "overflowing_approach": (
+        OBJECT_HEAD + "handles:\n  - {name: h, frame: f, approach: [1e400, 0, 1]}\n",
+        (5, 36),
+    ),
+    "nan_polygon_vertex": (
+        "kind: environment\nname: e\nurdf: e.urdf\ncontacts:\n  - name: c\n    link: l\n"
+        "    polygon: [[0, 0, 0], [1, .nan, 0], [1, 1, 0]]\n",
+        (7, 30),
+    ),
+    "infinite_offset": (
+        OBJECT_HEAD + "handles:\n  - {name: h, frame: f, approach: [0, 0, 1], offset: -.inf}\n",
+        (5, 54),
+    ),
+    "zero_approach": (OBJECT_HEAD + "handles:\n  - {name: h, frame: f, approach: [0, 0, 0]}\n", (5, 35)),
+    "tiny_quaternion": (
+        ROBOT_HEAD + "grippers:\n  - name: g\n    frame: f\n    pose: [0, 0, 0, 1.0e-200, 0, 0, 0]\n",
+        (7, 11),
+    ),
+    # what would take the loader's time or memory: aliases, deep nesting
+    "alias": (ROBOT_HEAD + "grippers:\n  - &g {name: g, frame: f}\n  - *g\n", (6, 5)),
+    "merge_key": (
+        OBJECT_HEAD + "handles:\n  - &h {name: a, frame: f, approach: [0, 0, 1]}\n  - {<<: *h, name: b}\n",
+        (6, 10),
+    ),
+    "alias_bomb": (
+        ROBOT_HEAD + "a: &a [x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n",
+        (5, 8),
+    ),
+    "deep_nesting": (ROBOT_HEAD + "x: " + "[" * 60 + "]" * 60 + "\n", (4, 54)),
     "missing_package": ("kind: robot\nname: r\nurdf: package://no-such-package/r.urdf\n", (3, 7)),
 }
 

@@ -297,6 +297,10 @@ CHECKED_MISTAKES = {
     "three_numbers_on_a_surface": "goal {\n    box on table.top at (0.1, 0.2, 0)\n}\n",
     "wildcard_in_scene": "scene {\n    box.* at (0.1, 0.2, 0)\n}\n",
     "zero_quaternion": "scene {\n    ur5 at (0, 0, 0) quat (0, 0, 0, 0)\n}\n",
+    "tiny_quaternion": "scene {\n    ur5 at (0, 0, 0) quat (1e-200, 0, 0, 0)\n}\n",
+    "number_too_large": "scene {\n    ur5 at (1e400, 0, 0)\n}\n",
+    "joint_value_too_large": "goal {\n    door.hinge = -1e999 deg\n}\n",
+    "number_too_large_in_its_unit": "planner {\n    time_limit 1e308 min\n}\n",
 }
 
 

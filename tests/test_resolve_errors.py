@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 import shutil
+import time
 from pathlib import Path
 
 import pytest
@@ -114,6 +115,10 @@ BOX_BAD_FRAME = affordance("box", **{"    frame: box\n": "    frame: boxx\n"})
 ARM_OVER_TABLE = ARM.replace("ur5 at (0, 0, 0.75)", "ur5 at (0.3, 0, 0.78)")
 NO_GOAL = f"{PICK_IMPORTS}\n\nscene {{\n{ARM}\n{BOX}\n}}\n"
 CABINET = affordance("cabinet")
+BOMB = (
+    "kind: object\nname: bomb\nurdf: ../models/box.urdf\na: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n"
+    + "".join(f"{n}: &{n} [{', '.join([f'*{p}'] * 9)}]\n" for p, n in zip("abcdefg", "bcdefgh", strict=True))
+)
 
 GOLDEN_CASES = {
     # names
@@ -208,6 +213,25 @@ GOLDEN_CASES = {
         task(more='probabilities {\n    "transit" 0\n    "ur5.gripper grasps box.top" 0\n}'),
     ),
     # collisions at the start point at the scene block, in the goal at the goal block
+    # inputs that would take the compiler's time or memory: refused before they are read or expanded
+    "import_of_dev_zero": (task(imports=PICK_IMPORTS + ', "/dev/zero"'),),
+    "import_of_a_file_over_1_mb": (
+        task(imports=PICK_IMPORTS + ', "more/huge.yaml"'),
+        {"huge.yaml": "kind: robot\n" + ("# padding\n" * 110_000)},
+    ),
+    "import_of_an_alias_bomb": (task(imports=PICK_IMPORTS + ', "more/bomb.yaml"'), {"bomb.yaml": BOMB}),
+    "import_of_yaml_nested_200_deep": (
+        task(imports=PICK_IMPORTS + ', "more/deep.yaml"'),
+        {"deep.yaml": "kind: robot\nname: deep\nx: " + "[" * 200 + "]" * 200 + "\n"},
+    ),
+    "import_of_a_nan_pose": (
+        task(imports=PICK_IMPORTS.replace("affordances/box.yaml", "more/box.yaml")),
+        {
+            "box.yaml": affordance(
+                "box", **{"frame: box\n    pose: [0, 0, 0,": "frame: box\n    pose: [0, 0, .nan,"}
+            )
+        },
+    ),
     # units of the wrong kind: a joint takes the unit kind of its joint (angle: revolute, length: prismatic)
     "length_for_a_revolute_joint": (task(scene=f"{ARM}\n    ur5.wrist_3_joint = 90 cm\n{BOX}"),),
     "metres_for_a_door_hinge": (task(imports=DOOR_IMPORTS, scene=DOOR_SCENE, goal="    door.hinge = 1 m"),),
@@ -258,6 +282,65 @@ def test_mistake_gives_one_located_error_with_hint(workdir, case):
     text = stable(err, workdir)
     assert_readable(text)
     assert_golden(f"errors/resolve_{case}.txt", text)
+
+
+# issue 11: the inputs' kinds of mistake (file limits, non-finite numbers, unit kinds, contradictions)
+INPUT_CASES = [
+    case
+    for case in GOLDEN_CASES
+    if case.startswith("import_of_")
+    and case not in ("import_of_yaml_with_a_mistake", "import_of_a_urdf", "import_of_a_folder")
+    or "joint_set_twice" in case
+    or "two_goals" in case
+    or "for_a_" in case
+]
+
+
+def test_every_kind_of_input_mistake_has_three_cases():
+    assert len([c for c in INPUT_CASES if c.startswith("import_of_")]) >= 3
+    assert len([c for c in INPUT_CASES if "for_a" in c]) >= 3
+    assert len([c for c in INPUT_CASES if "twice" in c or "two_goals" in c]) >= 3
+
+
+@pytest.mark.parametrize("case", INPUT_CASES)
+def test_input_mistake_exits_2_with_the_located_message(workdir, case, capsys):
+    from leafwise.cli.main import main
+
+    err = compile_error(workdir, case, *GOLDEN_CASES[case])  # writes the files; the golden is checked above
+    code = main([str(workdir / f"{case}.task"), "--no-rrd", "--quiet"])
+    out, printed = capsys.readouterr()
+    assert code == 2, printed
+    assert "Traceback" not in printed + out
+    assert printed.splitlines()[0] == err.format().splitlines()[0], printed
+
+
+BOMB_20000 = "kind: robot\nname: deep\nx: " + "[" * 20_000 + "]" * 20_000 + "\n"
+
+
+@pytest.mark.parametrize("text", [BOMB, BOMB_20000], ids=["alias_bomb", "nested_20000_deep"])
+def test_alias_bomb_and_deep_nesting_fail_fast(tmp_path, text):
+    from leafwise.compiler.affordances.loader import load_affordance
+
+    (tmp_path / "bad.yaml").write_text(text, encoding="utf-8")
+    start = time.perf_counter()
+    with pytest.raises(CompileError) as info:
+        load_affordance(tmp_path / "bad.yaml")
+    assert time.perf_counter() - start < 0.5
+    assert "alias" in info.value.message or "nested" in info.value.message
+
+
+@pytest.mark.parametrize("kind", ["device", "huge"])
+def test_task_file_that_is_a_device_or_too_large_is_refused_unread(tmp_path, kind):
+    if kind == "device":
+        path = Path("/dev/zero")
+    else:
+        path = tmp_path / "huge.task"
+        path.write_text("# padding\n" * 110_000, encoding="utf-8")
+    start = time.perf_counter()
+    with pytest.raises(CompileError) as info:
+        compile_task(str(path))
+    assert time.perf_counter() - start < 0.5
+    assert ("not a regular file" if kind == "device" else "too large") in info.value.message
 
 
 def test_unknown_joint_hint_puts_the_closest_joint_first(workdir):

@@ -92,16 +92,25 @@ class _Loader(yaml.SafeLoader):
         self.depth += 1
         try:
             if self.depth > MAX_DEPTH:
-                event = self.peek_event()
-                raise CompileError(
-                    f"YAML nested more than {MAX_DEPTH} levels deep",
-                    self._mark(event.start_mark, None),
-                    "an affordance file needs a few levels: kind, grippers, a gripper, its pose",
-                    self.text,
-                )
+                raise self._too_deep(self.peek_event().start_mark)
             return super().compose_node(parent, index)
         finally:
             self.depth -= 1
+
+    def fetch_flow_collection_start(self, TokenClass):  # noqa: N803 (PyYAML's name)
+        """`[` or `{`: refused past MAX_DEPTH while scanning, before PyYAML's scanner, which keeps every
+        open bracket of the first 1024 characters as a possible key, spends a quadratic time on them."""
+        if self.flow_level >= MAX_DEPTH:
+            raise self._too_deep(self.get_mark())
+        super().fetch_flow_collection_start(TokenClass)
+
+    def _too_deep(self, mark) -> CompileError:
+        return CompileError(
+            f"YAML nested more than {MAX_DEPTH} levels deep",
+            self._mark(mark, None),
+            "an affordance file needs a few levels: kind, grippers, a gripper, its pose",
+            self.text,
+        )
 
     def _mark(self, start, end) -> Span:
         if end is None or end.line != start.line:

@@ -20,6 +20,8 @@ FIELD_HINTS = {
     "name": "names use letters, digits, '_' and '-', and start with a letter or '_'",
 }
 
+FINITE_HINT = "write a finite number: .nan, .inf and numbers beyond 1.8e308 have no meaning here"
+
 
 def closest_span(spans: dict[tuple, Span], key: tuple, path: str) -> Span:
     """The span of `key`, or of its closest written parent (the file's start if none)."""
@@ -95,14 +97,18 @@ def _describe(error: dict, loc: tuple, data, kind: str | None) -> tuple[str, str
         where = f"in {owner}" if key in message else f"in the {key} of {owner}"
         return f"{message} {where}", FIELD_HINTS.get(key)
     subject = owner if loc == _entry_loc(loc) else f"{key} of {owner}"
+    if kind_name == "finite_number":
+        return f"{subject}: {_phrase(error)}", FIELD_HINTS.get(key, FINITE_HINT)
     return f"{subject}: {_phrase(error)}", FIELD_HINTS.get(key)
 
 
 def _phrase(error: dict) -> str:
     """pydantic's message for `error`, reworded for an affordance file's author."""
     given = error.get("input")
-    dumped = yaml.safe_dump(given, default_flow_style=True).strip().removesuffix("...").strip()
-    shown = f"'{given}'" if isinstance(given, str) else dumped
+    if isinstance(given, str):  # a number YAML left as text (`1e400`: no dot) is shown as written
+        shown = given if error["type"] == "finite_number" else f"'{given}'"
+    else:
+        shown = yaml.safe_dump(given, default_flow_style=True).strip().removesuffix("...").strip()
     phrases = {
         "float_parsing": "should be a number",
         "float_type": "should be a number",

@@ -13,6 +13,7 @@ from ..errors import CompileError, Span, names_hint
 from ..language import ANGLE_UNITS, LENGTH_UNITS
 from . import syntax as st
 
+_FINITE_HINT = "a number is finite: at most about 1.8e308 once its unit is applied"
 QUATERNION_MIN_NORM = 1e-9  # a quaternion is normalised; one shorter than this is written by mistake
 
 
@@ -68,7 +69,7 @@ class Values(lark.Transformer):
             raise self._error(f"unknown {what} unit '{q.unit}'", unit_span, hint)
         value = q.value * units[str(q.unit)]
         if not math.isfinite(value):  # 1e308 min
-            raise self._error(f"number {q.text} {q.unit} is too large", q.span)
+            raise self._error(f"number {q.text} {q.unit} is too large", q.span, _FINITE_HINT)
         return st.Number(value, q.span)
 
     def _numbers(self, tup: QuantityTuple, units, what: str, labels: str) -> tuple[st.Number, ...]:
@@ -84,7 +85,7 @@ class Values(lark.Transformer):
         number, unit = children[0], (children[1] if len(children) > 1 else None)
         value = float(number)
         if not math.isfinite(value):
-            raise self._error(f"number {number} is too large", self._span(number))
+            raise self._error(f"number {number} is too large", self._span(number), _FINITE_HINT)
         return Quantity(value, str(number), unit, self._span(meta))
 
     def unit(self, meta, children) -> Token:

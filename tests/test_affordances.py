@@ -220,6 +220,28 @@ def test_srdf_handles_and_contacts_are_merged_and_yaml_wins(tmp_path):
     assert loaded.spans[("handles", 1, "frame")] == Span(str(tmp_path / "thing.srdf"), 4, 5)
 
 
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        ('xyz="0.1 0 0"', 'xyz="0.1 nan 0"', "attribute 'xyz' must hold finite numbers, got '0.1 nan 0'"),
+        ('clearance="0.02"', 'clearance="inf"', "attribute 'clearance' of <handle> is not a number: 'inf'"),
+        (
+            "0 0 0.1 1 0 0 0",
+            "0 0 1e400 1 0 0 0",
+            "<position> must hold finite numbers, got '0 0 1e400 1 0 0 0'",
+        ),
+    ],
+)
+def test_srdf_non_finite_number_is_a_located_error(tmp_path, old, new, message):
+    shutil.copy(ROOT / "specs" / "models" / "box.urdf", tmp_path / "thing.urdf")
+    (tmp_path / "thing.srdf").write_text(SRDF_WITH_TAGS.replace(old, new))
+    (tmp_path / "thing.yaml").write_text("kind: object\nname: thing\nurdf: thing.urdf\nsrdf: thing.srdf\n")
+    with pytest.raises(CompileError) as caught:
+        load_affordance(tmp_path / "thing.yaml")
+    assert caught.value.message == message
+    assert caught.value.span.path == str(tmp_path / "thing.srdf") and caught.value.span.line > 1
+
+
 def test_contact_surface_frame_has_z_along_the_normal_and_x_along_the_first_edge():
     surface = ContactSurface(name="s", link="l", polygon=[(0, 0, 1), (0, 2, 1), (-1, 2, 1), (-1, 0, 1)])
     frame = pin.XYZQUATToSE3(np.array(surface.frame()))

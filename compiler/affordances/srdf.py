@@ -158,11 +158,12 @@ class _Reader:
     def _number(self, element: ET.Element, name: str) -> float:
         text = element.attrib.get(name, "0")
         try:
-            return float(text)
+            value = float(text)
         except ValueError:
-            raise self._error(
-                element, f"attribute '{name}' of <{element.tag}> is not a number: '{text}'"
-            ) from None
+            value = math.nan
+        if not math.isfinite(value):  # `nan`, `inf`, `1e400` are not numbers here either
+            raise self._error(element, f"attribute '{name}' of <{element.tag}> is not a number: '{text}'")
+        return value
 
     def _numbers(self, element: ET.Element, count: int | None = None) -> list[float]:
         return self._parse_numbers(element, element.text or "", f"<{element.tag}>", count)
@@ -176,7 +177,9 @@ class _Reader:
         try:
             values = [float(v) for v in text.split()]
         except ValueError:
-            raise self._error(element, f"{what} must hold numbers, got '{text.strip()}'") from None
+            values = [math.nan]
+        if not all(math.isfinite(v) for v in values):  # `nan`, `inf`, `1e400` are not numbers here either
+            raise self._error(element, f"{what} must hold finite numbers, got '{text.strip()}'")
         if count is not None and len(values) != count:
             raise self._error(element, f"{what} needs {count} numbers, got {len(values)}")
         return values

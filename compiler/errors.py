@@ -22,7 +22,9 @@ __all__ = [
     "written",
 ]
 
-MAX_FILE_BYTES = 1_000_000  # a .task file or an affordance file: larger is refused, unread
+# A .task file or an affordance file: larger is refused, unread. The examples are below 5 kB; PyYAML and
+# lark take about 15 s and 8 s on a 1 MB file, 4 s and 2 s at this limit.
+MAX_FILE_BYTES = 256_000
 
 
 def read_limited(path: str | os.PathLike, what: str, span: Span | None = None) -> str:
@@ -47,11 +49,11 @@ def read_limited(path: str | os.PathLike, what: str, span: Span | None = None) -
     return text
 
 
-_LIMIT_HINT = f"the limit is {MAX_FILE_BYTES // 1_000_000} MB; is this the file you meant?"
+_LIMIT_HINT = f"the limit is {MAX_FILE_BYTES // 1000} kB; is this the file you meant?"
 
 
 def _too_large(path, what: str, size: int | None) -> str:
-    size_text = f" ({size / 1e6:.3g} MB)" if size is not None else ""
+    size_text = f" ({size / 1000:.0f} kB)" if size is not None else ""
     return f"{what} '{os.fspath(path)}' is too large{size_text}"
 
 

@@ -215,9 +215,9 @@ GOLDEN_CASES = {
     # collisions at the start point at the scene block, in the goal at the goal block
     # inputs that would take the compiler's time or memory: refused before they are read or expanded
     "import_of_dev_zero": (task(imports=PICK_IMPORTS + ', "/dev/zero"'),),
-    "import_of_a_file_over_1_mb": (
+    "import_of_a_file_over_the_size_limit": (
         task(imports=PICK_IMPORTS + ', "more/huge.yaml"'),
-        {"huge.yaml": "kind: robot\n" + ("# padding\n" * 110_000)},
+        {"huge.yaml": "kind: robot\n" + ("# padding\n" * 30_000)},
     ),
     "import_of_an_alias_bomb": (task(imports=PICK_IMPORTS + ', "more/bomb.yaml"'), {"bomb.yaml": BOMB}),
     "import_of_yaml_nested_200_deep": (
@@ -335,7 +335,7 @@ def test_task_file_that_is_a_device_or_too_large_is_refused_unread(tmp_path, kin
         path = Path("/dev/zero")
     else:
         path = tmp_path / "huge.task"
-        path.write_text("# padding\n" * 110_000, encoding="utf-8")
+        path.write_text("# padding\n" * 30_000, encoding="utf-8")
     start = time.perf_counter()
     with pytest.raises(CompileError) as info:
         compile_task(str(path))

@@ -98,8 +98,8 @@ class _Loader(yaml.SafeLoader):
             self.depth -= 1
 
     def fetch_flow_collection_start(self, TokenClass):  # noqa: N803 (PyYAML's name)
-        """`[` or `{`: refused past MAX_DEPTH while scanning, before PyYAML's scanner, which keeps every
-        open bracket of the first 1024 characters as a possible key, spends a quadratic time on them."""
+        """`[` or `{`: refused past MAX_DEPTH while scanning, not only while composing: PyYAML's scanner
+        keeps each open bracket of a line's first 1024 characters as a possible key, in quadratic time."""
         if self.flow_level >= MAX_DEPTH:
             raise self._too_deep(self.get_mark())
         super().fetch_flow_collection_start(TokenClass)

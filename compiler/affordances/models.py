@@ -24,7 +24,10 @@ PLANARITY_TOLERANCE = 1e-6  # accepted distance to the polygon's plane, relative
 
 
 def _normalised_pose(pose: tuple[float, ...]) -> tuple[float, ...]:
-    norm = math.hypot(*pose[3:])  # no overflow to inf for huge components
+    # sqrt of the sum, not hypot: hypot differs in the last bit, and grasp poses are written to plan files
+    norm = math.sqrt(sum(c * c for c in pose[3:]))
+    if not 0.0 < norm < math.inf:
+        norm = math.hypot(*pose[3:])  # the squares under- or overflowed: the true norm, for the message
     if abs(norm - 1.0) > QUATERNION_TOLERANCE:
         raise ValueError(f"quaternion is not normalised (norm {norm:.6g})")
     return tuple(pose[:3]) + tuple(c / norm for c in pose[3:])

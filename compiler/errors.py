@@ -42,7 +42,7 @@ def read_limited(path: str | os.PathLike, what: str, span: Span | None = None) -
         )
     if info.st_size > MAX_FILE_BYTES:
         raise CompileError(_too_large(path, what, info.st_size), span, _LIMIT_HINT)
-    with open(path, encoding="utf-8", newline="") as file:
+    with open(path, encoding="utf-8-sig", newline="") as file:  # a UTF-8 byte-order mark is not text
         text = file.read(MAX_FILE_BYTES + 1)  # a file that grew since: still bounded
     if len(text) > MAX_FILE_BYTES:
         raise CompileError(_too_large(path, what, None), span, _LIMIT_HINT)

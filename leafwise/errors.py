@@ -64,8 +64,9 @@ class UserError(LeafwiseError):
             width = 1
             if self.span.end_line == self.span.line and self.span.end_column:
                 width = max(1, self.span.end_column - self.span.column)
+            text, column, width = _clipped(text, self.span.column, width)
             lines.append(f"  {text}".rstrip())
-            lines.append("  " + " " * (self.span.column - 1) + "^" * width)
+            lines.append("  " + " " * (column - 1) + "^" * width)
         if self.hint:
             lines.append(f"  hint: {self.hint}")
         return "\n".join(lines)
@@ -74,16 +75,42 @@ class UserError(LeafwiseError):
         source = self.source
         if source is None:
             try:
-                source = Path(self.span.path).read_text(encoding="utf-8")
+                with open(self.span.path, encoding="utf-8-sig", newline="") as file:  # a BOM is not text
+                    source = file.read(MAX_SOURCE_CHARS)
             except (OSError, UnicodeDecodeError):
                 return None
-        all_lines = source.splitlines() or [""]  # an empty file still shows a caret at 1:1
+        all_lines = _lines(source, Path(self.span.path).suffix.lower() in (".yaml", ".yml")) or [""]
         if 1 <= self.span.line <= len(all_lines):
             return all_lines[self.span.line - 1].expandtabs(1)
         return None
 
     def __str__(self) -> str:
         return self.format()
+
+
+MAX_SOURCE_CHARS = 1_000_000  # of a source file read back to show a line
+SHOWN = 160  # characters shown around the caret of a source line longer than LONG
+LONG = 200
+
+
+def _lines(source: str, yaml: bool) -> list[str]:
+    """The lines as the parser that gave the span counts them: lark counts "\n" only (a form feed or
+    U+2028 is not a line break there); YAML also breaks at "\r", NEL, U+2028 and U+2029."""
+    if yaml:
+        for brk in ("\r\n", "\r", "\x85", "\u2028", "\u2029"):
+            source = source.replace(brk, "\n")
+    return [line.removesuffix("\r") for line in source.split("\n")]
+
+
+def _clipped(text: str, column: int, width: int) -> tuple[str, int, int]:
+    """A long line cut to SHOWN characters around the caret (`…` marks a cut), the caret moved with it."""
+    if len(text) <= LONG:
+        return text, column, width
+    start = max(0, min(column - 1 - SHOWN // 2, len(text) - SHOWN))
+    shown = text[start : start + SHOWN]
+    head, tail = ("…" if start > 0 else ""), ("…" if start + SHOWN < len(text) else "")
+    column = column - start + len(head)
+    return head + shown + tail, column, max(1, min(width, SHOWN + len(head) - column + 1))
 
 
 class CompileError(UserError):

@@ -301,6 +301,9 @@ CHECKED_MISTAKES = {
     "number_too_large": "scene {\n    ur5 at (1e400, 0, 0)\n}\n",
     "joint_value_too_large": "goal {\n    door.hinge = -1e999 deg\n}\n",
     "number_too_large_in_its_unit": "planner {\n    time_limit 1e308 min\n}\n",
+    "position_beyond_any_workspace": "scene {\n    table at (1e308, 0, 0)\n}\n",
+    "surface_spot_beyond_any_workspace": "scene {\n    box on table.top at (0.1, 20000)\n}\n",
+    "length_beyond_any_workspace_in_its_unit": "scene {\n    ur5 at (0, 0, 2e6 cm)\n}\n",
 }
 
 

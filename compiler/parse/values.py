@@ -13,6 +13,7 @@ from ..errors import CompileError, Span, names_hint
 from ..language import ANGLE_UNITS, LENGTH_UNITS
 from . import syntax as st
 
+MAX_LENGTH = 1e4  # [m] a task's positions and lengths: a scene is metres across, never kilometres
 _FINITE_HINT = "a number is finite: at most about 1.8e308 once its unit is applied"
 QUATERNION_MIN_NORM = 1e-9  # a quaternion is normalised; one shorter than this is written by mistake
 
@@ -59,6 +60,16 @@ class Values(lark.Transformer):
 
     def _number(self, q: Quantity, units: dict[str, float] | None, what: str) -> st.Number:
         """`q` in SI units; `units` maps the units allowed here to their scale (None: no unit allowed)."""
+        number = self._scaled(q, units, what)
+        if what == "length" and abs(number.value) > MAX_LENGTH:  # 1e308 m: nonsense collisions downstream
+            raise self._error(
+                f"a length of {q.text}{' ' + str(q.unit) if q.unit else ''} is beyond any workspace",
+                q.span,
+                f"positions and lengths are at most {MAX_LENGTH:g} m (10 km) in a task",
+            )
+        return number
+
+    def _scaled(self, q: Quantity, units: dict[str, float] | None, what: str) -> st.Number:
         if q.unit is None:
             return st.Number(q.value, q.span)
         unit_span = self._span(q.unit)

@@ -44,14 +44,27 @@ class ExplicitForm:
     valid: object = None  # rhs parts → whether the output satisfies the group (a resting spot on its polygon)
     constant: bool = False  # depends on no Newton variable (decided by the set)
     round: int = 0  # forms of round k read outputs of rounds < k (forward kinematics in between)
-    _c_key: bytes | None = None  # C of the last rhs (the same all along a path)
+    _c_key: bytes | None = None  # C and validity of the last rhs (the same all along a path)
     _c: object = None
+    _valid: bool = True
 
     def c(self, rhs: Sequence[np.ndarray]) -> pin.SE3:
+        self._read(rhs)
+        return self._c
+
+    def on_leaf(self, rhs: Sequence[np.ndarray]) -> bool:
+        """Whether the rhs is a leaf the group can hold (a pose form's resting spot on its polygon)."""
+        if self.valid is None:
+            return True
+        self._read(rhs)
+        return self._valid
+
+    def _read(self, rhs: Sequence[np.ndarray]) -> None:
         key = b"".join(rhs[i].tobytes() for i in self.indices)
         if key != self._c_key:
-            self._c_key, self._c = key, self.offset([rhs[i] for i in self.indices])
-        return self._c
+            parts = [rhs[i] for i in self.indices]
+            self._c_key, self._c = key, self.offset(parts)
+            self._valid = self.valid is None or self.valid(parts)
 
     def apply(self, q: np.ndarray, kin: Kinematics, rhs: Sequence[np.ndarray]) -> None:
         """Write the output coordinates into q; kin holds forward kinematics at q for the parent frame."""

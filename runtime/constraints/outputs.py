@@ -26,9 +26,8 @@ class ExplicitOutputs:
         )
         self._constant_key: bytes | None = None
         self._constant_out: np.ndarray | None = None
-        self._constant_refused: tuple | None = (
-            None  # (reason, form) when the constant outputs cannot be written
-        )
+        # (reason, form) when the constant outputs cannot be written
+        self._constant_refused: tuple | None = None
         self.refused: tuple | None = None
         self.outputs_v = np.array(
             sorted(v for f in forms for v in range(f.v_slice.start, f.v_slice.stop)), dtype=int
@@ -53,7 +52,7 @@ class ExplicitOutputs:
         """q with the outputs of `forms` written (forward kinematics before each round of pose forms)."""
         current = None
         for f in forms:
-            if f.valid is not None and not f.valid([rhs[i] for i in f.indices]):
+            if not f.on_leaf(rhs):
                 self.refused = ("leaf", f)  # a resting spot off its polygon
                 return None
             if f.kind == "pose" and f.round != current:

@@ -34,7 +34,9 @@ class CollisionChecker:
             self._pair_index[(b, a)] = k
         self.checks = 0
 
-    def _geometry_data(self, allowed: frozenset) -> pin.GeometryData:
+    def geometry_data(self, allowed: frozenset) -> pin.GeometryData:
+        """The GeometryData of `allowed` (every pair active, the allowed ones colliding only beyond
+        CONTACT_DEPTH), built once; `plan verify` checks plans with the same one."""
         gd = self._datas.get(allowed)
         if gd is None:
             gd = pin.GeometryData(self.geom)
@@ -48,7 +50,7 @@ class CollisionChecker:
     def _manager(self, allowed: frozenset) -> tuple:
         entry = self._managers.get(allowed)
         if entry is None:
-            gd = self._geometry_data(allowed)
+            gd = self.geometry_data(allowed)
             entry = self._managers[allowed] = (self.broadphase(self.model, self.geom, gd), gd)
         return entry
 
@@ -66,7 +68,7 @@ class CollisionChecker:
 
     def colliding_pairs(self, q: np.ndarray, allowed: frozenset = frozenset()) -> list[tuple[str, str]]:
         """Every colliding active pair by geometry names (for reports and `plan verify`)."""
-        gd = self._geometry_data(allowed)
+        gd = self.geometry_data(allowed)
         pin.computeCollisions(self.model, self.data, self.geom, gd, q, False)
         out = []
         for k, res in enumerate(gd.collisionResults):

@@ -7,6 +7,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..constraints.base import Kinematics
+from ..model.collision import CollisionChecker
 from ..model.scene import Scene
 from .format import CONTACT_DEPTH, GRASP_TOL
 from .verify_report import Problems
@@ -18,25 +19,12 @@ class ContactChecks:
     def __init__(self, scene: Scene, kin: Kinematics, problems: Problems, checked: dict[str, int]):
         self.model, self.geom, self.kin = scene.model, scene.collision, kin
         self.problems, self.checked = problems, checked
-        self.pair_index = {}
-        for k, cp in enumerate(self.geom.collisionPairs):
-            a, b = self.geom.geometryObjects[cp.first].name, self.geom.geometryObjects[cp.second].name
-            self.pair_index[(a, b)] = self.pair_index[(b, a)] = k
-        self._geometry_datas: dict[frozenset, pin.GeometryData] = {}
+        self._checker = CollisionChecker(scene)  # its GeometryData per allowed set: the planner's rule
 
     def geometry_data(self, allowed: frozenset) -> pin.GeometryData:
         """Every pair active: those allowed to touch collide only beyond CONTACT_DEPTH, the others at any
-        overlap."""
-        gd = self._geometry_datas.get(allowed)
-        if gd is None:
-            gd = pin.GeometryData(self.geom)  # created once the pair list is final (DESIGN facts)
-            for k in range(len(self.geom.collisionPairs)):
-                gd.collisionRequests[k].security_margin = 0.0
-            for pair in allowed:
-                if pair in self.pair_index:
-                    gd.collisionRequests[self.pair_index[pair]].security_margin = -CONTACT_DEPTH
-            self._geometry_datas[allowed] = gd
-        return gd
+        overlap (the planner's collision checker's rule, from the same code)."""
+        return self._checker.geometry_data(allowed)
 
     def collisions(self, at: str, gd: pin.GeometryData) -> None:
         """Every colliding pair at the kinematics' configuration (frames already placed)."""

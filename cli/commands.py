@@ -87,7 +87,11 @@ def _report(result, out: Path, rrd: Path | None) -> str:
         else f"no plan found within the budget ({s['planning_time_s']:.1f} s)"
     )
     lines = [f"{head}: {s['iterations']} iterations, {s['nodes']} nodes, {s['leaves']} leaves explored"]
-    lines += [f"  {n:6d} nodes in {state}" for state, n in s["nodes_per_state"].items()]
+    if result.diagnosis is not None:
+        lines.insert(0, f"why: {result.diagnosis['cause']}")
+        lines += _explored(result.diagnosis)
+    else:
+        lines += [f"  {n:6d} nodes in {state}" for state, n in s["nodes_per_state"].items()]
     if result.solved:
         lines.append(
             f"  {len(result.segments)} segments, "
@@ -99,6 +103,32 @@ def _report(result, out: Path, rrd: Path | None) -> str:
     return "\n".join(lines)
 
 
+def _explored(diagnosis: dict, shown: int = 6) -> list[str]:
+    """The failure report's tables: nodes and leaves per state and tree, the transitions tried most."""
+    lines = ["  nodes (leaves) per state: start tree | goal tree"]
+    for state, trees in diagnosis["states"].items():
+        start, goal = trees["start"], trees["goal"]
+        lines.append(
+            f"  {start['nodes']:6d} ({start['leaves']}) | {goal['nodes']:6d} ({goal['leaves']})  {state}"
+        )
+    for state in diagnosis["unreached"]:
+        lines.append(f"       - | -       {state}  (never reached)")
+    lines.append("  transitions tried most: tree, state, transition: reached / tried")
+    for t in diagnosis["transitions"][:shown]:
+        failures = {
+            **{k: v["times"] for k, v in t["projection_failed"].items()},
+            **t["blocked_by"],
+            **t["other"],
+        }
+        worst = max(failures.items(), key=lambda kv: kv[1], default=None)
+        why = f"; mostly {worst[0]} ({worst[1]})" if worst else ""
+        lines.append(
+            f"    {t['tree']}, {t['state']}, {t['transition']}: {t['reached']} / {t['attempts']}"
+            f" (+{t['partial']} part way){why}"
+        )
+    return lines
+
+
 def check(args) -> int:
     compiled = compile_task(str(spec_path(args.spec)), visuals=False)
     g = compiled.graph
@@ -106,7 +136,26 @@ def check(args) -> int:
         f"{args.spec}: ok: {len(g.main_states())} states ({len(g.states)} with waypoints), "
         f"{len(g.edges)} edges, {compiled.problem.scene.model.nq} configuration variables"
     )
-    return EXIT_SOLVED
+    if not getattr(args, "feasibility", False):
+        return EXIT_SOLVED
+    from leafwise.runtime.search.feasibility import check_feasibility
+
+    found = check_feasibility(compiled.problem, seed=compiled.settings.seed)
+    goal = found.goal
+    print(f"goal configurations: {goal.reached} of {goal.attempts} tries" + _mostly(goal))
+    print("transitions (from the start's leaf, and from goal configurations): worked / tried")
+    for t in found.transitions:
+        print(f"  {t.tree}, {t.state}, {t.transition}: {t.reached} / {t.attempts}" + _mostly(t))
+    cause = found.cause()
+    if cause is None:
+        return EXIT_SOLVED
+    print(f"likely infeasible: {cause}")
+    return EXIT_UNSOLVED
+
+
+def _mostly(tally) -> str:
+    why = tally.dominant() if tally.reached < tally.attempts else None
+    return f"; {why}" if why else ""
 
 
 def graph(args) -> int:
@@ -114,11 +163,25 @@ def graph(args) -> int:
     dot = output_path("--dot", args.dot, spec, f"{spec.stem}.dot") if args.dot else None
     compiled = compile_task(str(spec))
     print(render_text(compiled.graph), end="")
+    print(_pruned(compiled.pruned))
     if dot is not None:
         from leafwise.runtime.atomic import write_text_atomic
 
         write_text_atomic(dot, render_dot(compiled.graph))
     return EXIT_SOLVED
+
+
+def _pruned(pruned) -> str:
+    """What pruning removed: states and transitions on no start-to-goal path."""
+    (m0, s0, e0, t0), (m1, s1, e1, t1) = pruned.before, pruned.after
+    if not pruned.removed:
+        return (
+            f"pruned: nothing; all {m0} states and {t0} transitions lie on a path from the start to the goal"
+        )
+    return (
+        f"pruned: states on no path from the start to the goal: {m0} -> {m1} states ({s0} -> {s1} with "
+        f"waypoints), {t0} -> {t1} transitions, {e0} -> {e1} edges"
+    )
 
 
 def _task_of(args, data: dict) -> Path:

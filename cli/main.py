@@ -59,6 +59,11 @@ def _parser() -> _Parser:
     run.add_argument("--quiet", action="store_true", help="print nothing but errors")
     check = sub.add_parser("check", help="compile only: report the graph's size")
     check.add_argument("spec")
+    check.add_argument(
+        "--feasibility",
+        action="store_true",
+        help="also try each transition out of the start and into the goal a few times and report what fails",
+    )
     graph = sub.add_parser("graph", help="print the constraint graph's states and edges")
     graph.add_argument("spec")
     graph.add_argument("--dot", help="also write the graph in Graphviz DOT to this file")

@@ -1,5 +1,6 @@
 """The compiler's front door: a `.task` path through the stages (parse → resolve → configure → graph →
-project) to a planning problem, checked collision-free at the start and the goal."""
+project) to a planning problem, then the check stage's static checks (check/: collisions, reach, what the
+goal needs)."""
 
 from __future__ import annotations
 
@@ -8,17 +9,19 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from leafwise.runtime.graph import ConstraintGraph
-from leafwise.runtime.model.collision import CollisionChecker
 from leafwise.runtime.search.problem import Goal, PlannerSettings, Problem
 
+from .check import Facts, check_free, check_moves, check_reach, check_reachable
 from .configure import Configured, configure
-from .errors import CompileError
+from .graph.builder import graph_data
 from .graph.modes import rest_state_name
+from .graph.prune import Pruned, prune
 from .graph.spec import graph_spec
-from .language import GOAL, SCENE, planner_settings
+from .language import planner_settings
 from .parse import syntax as st
 from .parse.parser import parse_file
-from .project.bind import build_graph
+from .project.bind import bind
+from .project.factory import ProjectorFactory
 from .project.robot import global_constraints, locked_joints
 from .resolve import resolve
 from .resolve.resolved import ResolvedTask
@@ -27,13 +30,15 @@ from .resolve.resolved import ResolvedTask
 @dataclass(frozen=True, eq=False)
 class CompiledTask:
     """A compiled task: its syntax tree, its resolved names, the runtime constraint graph, the planning
-    problem (Scene, graph, start, goal) and the planner settings of its `planner` block."""
+    problem (Scene, graph, start, goal), the planner settings of its `planner` block, and what pruning
+    removed from the graph (states and transitions on no start-to-goal path)."""
 
     task: st.TaskFile
     resolved: ResolvedTask
     graph: ConstraintGraph
     problem: Problem
     settings: PlannerSettings
+    pruned: Pruned | None = None
 
     def with_settings(self, **changes) -> CompiledTask:
         """The same task with other planner settings (None: keep the task's)."""
@@ -47,31 +52,26 @@ def compile_task(path: str, visuals: bool = True) -> CompiledTask:
     resolved = resolve(task)
     configured = configure(resolved, visuals)
     scene, q_start = configured.scene, configured.q_start
+    template, free = configured.goal_template, configured.goal_free
     robot_wide = global_constraints(resolved.robot_wide, scene, q_start)
     robot_wide += locked_joints(scene, resolved.locks, q_start)
     spec = graph_spec(resolved, scene)
-    graph = build_graph(spec, scene, robot_wide)
-    start_state = graph.by_name[rest_state_name(spec, resolved.start_rests)]
-    goal_state = graph.by_name[rest_state_name(spec, resolved.goal_rests)]
-    goal = Goal(goal_state, configured.goal_template, configured.goal_free)
-    problem = Problem(scene, graph, q_start, start_state, goal, np.ones(scene.model.nq))
-    _check_free(problem, q_start, start_state, SCENE, task.section(SCENE))
-    moved = _moved_geometries(configured)
-    _check_free(problem, configured.goal_template, goal_state, GOAL, task.section(GOAL), moved)
-    return CompiledTask(task, resolved, graph, problem, planner_settings(task.settings))
-
-
-def _check_free(problem: Problem, q: np.ndarray, state, where: str, span, moved=frozenset()) -> None:
-    """`q` collides nowhere, apart from pairs with a geometry in `moved` (the planner will move those)."""
-    pairs = CollisionChecker(problem.scene).colliding_pairs(q, state.allowed_contacts)
-    pairs = [(a, b) for a, b in pairs if a not in moved and b not in moved]
-    if pairs:
-        shown = ", ".join(f"{a} / {b}" for a, b in pairs[:4]) + (" ..." if len(pairs) > 4 else "")
-        raise CompileError(
-            f"the {where} configuration is in collision: {shown}",
-            span,
-            "move the models apart or change the joint values",
-        )
+    facts = Facts(task, resolved, spec, scene, q_start, template, free)
+    check_moves(facts)
+    start_name = rest_state_name(spec, resolved.start_rests)
+    goal_name = rest_state_name(spec, resolved.goal_rests)
+    data = graph_data(spec)
+    check_reachable(task, data, start_name, goal_name)
+    data, pruned = prune(data, start_name, goal_name)
+    graph = bind(data, ProjectorFactory(scene, spec), robot_wide)
+    start_state, goal_state = graph.by_name[start_name], graph.by_name[goal_name]
+    problem = Problem(
+        scene, graph, q_start, start_state, Goal(goal_state, template, free), np.ones(scene.model.nq)
+    )
+    check_free(task, scene, q_start, start_state, "scene")
+    check_free(task, scene, template, goal_state, "goal", _moved_geometries(configured))
+    check_reach(facts)
+    return CompiledTask(task, resolved, graph, problem, planner_settings(task.settings), pruned)
 
 
 def _moved_geometries(configured: Configured) -> frozenset[str]:

@@ -7,8 +7,11 @@ from dataclasses import replace
 from leafwise.runtime.search.problem import Goal
 
 from .compile import CompiledTask
+from .graph.builder import graph_data
+from .graph.prune import prune
 from .graph.spec import graph_spec
-from .project.bind import build_graph
+from .project.bind import bind
+from .project.factory import ProjectorFactory
 from .resolve.resolved import Weight
 
 
@@ -22,9 +25,9 @@ def with_kind_weights(compiled: CompiledTask, weights: dict[str, float]) -> Comp
     kinds = dict(spec.kind_weights)
     kinds.update({k: Weight(float(v)) for k, v in weights.items()})
     named = {}  # a named edge weight would override the kind being swept
-    graph = build_graph(
-        replace(spec, kind_weights=kinds, edge_weights=named), old.scene, compiled.graph.global_constraints
-    )
+    spec = replace(spec, kind_weights=kinds, edge_weights=named)
+    data, _ = prune(graph_data(spec), old.start_state.name, old.goal.state.name)
+    graph = bind(data, ProjectorFactory(old.scene, spec), compiled.graph.global_constraints)
     start = graph.by_name[old.start_state.name]
     goal = Goal(graph.by_name[old.goal.state.name], old.goal.template, old.goal.free)
     problem = replace(old, graph=graph, start_state=start, goal=goal)

@@ -72,7 +72,8 @@ def test_unsolvable_budget_reports_iterations_nodes_per_state_and_leaves(capsys,
     assert code == 1, err
     assert "no plan found" in out
     assert re.search(r"\b1 iterations\b", out) and "leaves" in out
-    assert re.search(r"^\s+\d+ nodes in free$", out, re.MULTILINE), out
+    assert out.startswith("why: ")  # the failure report's first sentence
+    assert re.search(r"^\s+\d+ \(\d+\) \|\s+\d+ \(\d+\)\s+free$", out, re.MULTILINE), out
     assert (tmp_path / "d.json").is_file()
 
 

@@ -171,7 +171,8 @@ def test_the_cycle_rule_would_catch_a_subcommand_importing_main():
 
 
 # the compiler's modules and sub-packages in pipeline order: each imports only those before it (or itself)
-STAGES = ("errors", "language", "affordances", "parse", "resolve", "configure", "graph", "project", "compile")
+STAGES = ("errors", "language", "affordances", "parse", "resolve", "configure", "graph", "project", "check")
+STAGES += ("compile",)
 STAGES += ("variants",)
 
 

@@ -348,12 +348,18 @@ def test_unknown_joint_hint_puts_the_closest_joint_first(workdir):
     assert err.hint.startswith("joints are: wrist_1_joint"), err.hint
 
 
-def test_start_collision_error_points_at_the_scene_block(workdir):
+def test_start_collision_error_points_at_the_statement_that_placed_the_object(workdir):
     text = GOLDEN_CASES["start_box_inside_the_robot"][0]
     err = compile_error(workdir, "collision_span", text)
-    scene_line = text.splitlines().index("scene {") + 1
-    assert (err.span.line, err.span.column) == (scene_line, 1)
+    assert located(err, text, "box on table.top")
     assert "box/" in err.message and "ur5/" in err.message
+
+
+def test_self_collision_at_the_start_points_at_the_joint_that_folds_the_arm(workdir):
+    text = GOLDEN_CASES["start_arm_folded_into_itself"][0]
+    err = compile_error(workdir, "self_collision_span", text)
+    assert located(err, text, "ur5.elbow_joint = 170 deg")
+    assert "ur5 collides with itself" in err.message
 
 
 def test_error_inside_an_imported_yaml_points_into_that_file(workdir):
@@ -436,7 +442,7 @@ def test_goal_box_inside_the_robot_base_is_rejected(workdir):
     err, text = case_error(workdir, "goal_box_inside_the_robot_base")
     assert "goal" in err.message and "box/" in err.message and "ur5/base_link" in err.message
     assert "shoulder" not in err.message  # the free arm moves away; only its base stays
-    assert err.span.line == text.splitlines().index("goal {") + 1
+    assert located(err, text, "box on table.top at (-0.2, 0)")
 
 
 def test_goal_box_where_the_free_arm_starts_compiles(workdir):

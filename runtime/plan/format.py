@@ -14,6 +14,8 @@ from __future__ import annotations
 
 from typing import TypedDict
 
+from typing_extensions import NotRequired
+
 from leafwise.errors import PlanFileError
 
 NAME = "leafwise.plan"
@@ -100,6 +102,7 @@ class PlanKeys(TypedDict):
     start: list[float]  # (nq,)
     goal: GoalKeys
     segments: list[SegmentKeys]
+    diagnosis: NotRequired[dict]  # unsolved plans only: why (runtime/search/diagnosis.py)
 
 
 def check_format(data, where: str) -> None:

@@ -95,7 +95,7 @@ def _task_file(task_path: str) -> str:
 def plan_to_json(problem, result, task_path: str, task_text: str, seed: int) -> PlanKeys:
     """The plan file's content for `result`, planned on `problem` from the task at `task_path`."""
     scene = problem.scene
-    return {
+    data: PlanKeys = {
         "format": FORMAT,
         "task": task_path,
         "task_sha256": hashlib.sha256(task_text.encode("utf-8")).hexdigest(),
@@ -112,6 +112,9 @@ def plan_to_json(problem, result, task_path: str, task_text: str, seed: int) -> 
         "goal": goal_keys(problem.goal),
         "segments": [_segment(scene.model, s) for s in result.segments],
     }
+    if getattr(result, "diagnosis", None) is not None:
+        data["diagnosis"] = _jsonable(result.diagnosis)
+    return data
 
 
 def _dump(value, indent: int = 0) -> str:

@@ -9,6 +9,7 @@ import pinocchio as pin
 from ..graph import ConstraintGraph, Edge, Transition
 from ..model.sampling import canonical
 from ..model.scene import Scene
+from .diagnosis import Attempts
 from .forest import Forest
 from .roadmap import Segment, Tree
 from .steering import Steering
@@ -57,13 +58,17 @@ class Extender:
         start: ProjectionStart,
         forest: Forest,
         counters: dict,
+        attempts: Attempts,
     ):
-        """`step` [rad or m]: the longest extension inside a leaf; `counters` of extensions and failures."""
+        """`step` [rad or m]: the longest extension inside a leaf; `counters` of extensions and failures;
+        `attempts`: what each extension achieved, per transition (the failure report's)."""
         self.graph, self.step, self.steer, self.start = graph, step, steer, start
-        self.forest, self.counters = forest, counters
+        self.forest, self.counters, self.attempts = forest, counters, attempts
 
     def extend(self, tree: Tree, near: int, transition: Transition, q_rand: np.ndarray) -> int | None:
         self.counters["extensions"] += 1
+        tally = self.attempts.tally(tree, transition)
+        tally.attempts += 1
         node = tree.nodes[near]
         q_prev, segments = node.q, []
         start = self.start(node.q, q_rand)
@@ -72,21 +77,28 @@ class Extender:
             q_target = cs.project(start if k == 0 else q_prev, cs.rhs_from(q_prev))
             if q_target is None:
                 self.counters["projection_failures"] += 1
+                self.attempts.projection_failed(tally, cs.failure, k)
                 return None
             loop = edge.source is edge.target
             if loop and self.steer.max_motion(q_prev, q_target) > self.step:
                 q_target = self._towards(q_prev, q_target, edge)
                 if q_target is None:
+                    self.attempts.projection_failed(
+                        tally, self.steer.constraint_set(edge.path_constraints).failure
+                    )
                     return None
             configs, complete = self.steer.path(q_prev, q_target, edge)
             if not complete:
                 if k == 0 and len(configs) > 1 and self._stays_in_source(edge):  # partial progress
+                    tally.partial += 1
                     segment = self._in_leaf(edge, configs)
                     return self.forest.add(tree, near, configs[-1], edge.source, [segment])
                 self.counters["extension_failures"] += 1
+                self.attempts.stopped(tally, self.steer.last_stop, k)
                 return None
             segments.append(Segment(edge, configs))
             q_prev = q_target
+        tally.reached += 1
         return self.forest.add(tree, near, q_prev, transition.target, segments)
 
     @staticmethod

@@ -18,12 +18,13 @@ class PlanResult:
     `solved`: whether `segments` lead from the start to the goal; `segments`: the motion, one per edge
     followed, each starting where the one before ends (empty when unsolved); `stats`: the run's statistics
     (exploration estimators, counters, times; the plan file's `stats`); `trees`: the search trees (start,
-    goal) for observers, not part of the plan."""
+    goal) for observers, not part of the plan; `diagnosis`: when unsolved, the failure report."""
 
     solved: bool
     segments: list[Segment]
     stats: dict
     trees: tuple[Tree, Tree] | None = field(repr=False, default=None)
+    diagnosis: dict | None = None  # unsolved: why (diagnosis.py), the plan file's `diagnosis`
 
 
 class Planner(Protocol):

@@ -7,6 +7,7 @@ import numpy as np
 
 from ..model.collision import CollisionChecker
 from ..model.sampling import sample_configuration
+from .diagnosis import Attempts
 from .extension import ProjectionStart
 from .forest import Forest
 from .joining import TreeJoiner
@@ -31,10 +32,12 @@ class GoalRoots:
         start: ProjectionStart,
         forest: Forest,
         joiner: TreeJoiner,
+        attempts: Attempts | None = None,
     ):
         """`samples`: the goal configurations drawn at first when the goal leaves coordinates free."""
         self.goal, self.samples, self.steer, self.checker, self.rng = goal, samples, steer, checker, rng
         self.start, self.forest, self.joiner = start, forest, joiner
+        self.attempts = attempts  # the goal configurations tried, for the failure report
         self.tree = forest.trees[GOAL]
 
     def add(self) -> None:
@@ -79,6 +82,8 @@ class GoalRoots:
         goal = self.goal
         cs = self.steer.constraint_set(goal.state.constraints + goal.state.leaf_constraints)
         q = cs.project(q, cs.rhs_from(goal.template))
+        if self.attempts is not None:
+            self.attempts.goal_configuration(q, cs.failure, goal.state.allowed_contacts)
         if q is None or not self.checker.free(q, goal.state.allowed_contacts):
             return False
         self.forest.add_root(GOAL, q, goal.state)

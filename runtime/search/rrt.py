@@ -11,6 +11,7 @@ import numpy as np
 from ..graph import Transition
 from ..model.collision import CollisionChecker
 from ..model.sampling import sample_configuration
+from .diagnosis import Attempts, diagnose
 from .extension import Extender, ProjectionStart
 from .forest import Forest
 from .joining import TreeJoiner
@@ -48,7 +49,10 @@ class ConstrainedRRT:
         }
         self.joiner = TreeJoiner(problem.graph, self.steer, self.trees, self.counters, self._grow_start)
         start = ProjectionStart(problem.scene)
-        self.extender = Extender(problem.graph, settings.step, self.steer, start, self.forest, self.counters)
+        self.attempts = Attempts(self.checker)
+        self.extender = Extender(
+            problem.graph, settings.step, self.steer, start, self.forest, self.counters, self.attempts
+        )
         self.goal_roots = GoalRoots(
             problem.goal,
             settings.goal_samples,
@@ -58,6 +62,7 @@ class ConstrainedRRT:
             start,
             self.forest,
             self.joiner,
+            self.attempts,
         )
         self._prepare()
 
@@ -102,7 +107,8 @@ class ConstrainedRRT:
             total_time_s=time.perf_counter() - t0,
             collision_checks=self.checker.checks,
         )
-        result = PlanResult(found is not None, segments, stats, self.trees)
+        diagnosis = None if found else diagnose(self.problem, self.trees, self.attempts, self.steer)
+        result = PlanResult(found is not None, segments, stats, self.trees, diagnosis)
         self.observer.on_finish(result)
         return result
 

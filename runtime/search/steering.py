@@ -28,6 +28,9 @@ class Steering:
         self.solver = solver or SolverSettings()
         self._sets: dict[tuple[int, ...], ConstraintSet] = {}
         self.quaternions = quaternion_slices(model)
+        # why the last path() stopped short: ("projection" | "constraints" | "jump" | "collision", the
+        # configuration refused, the edge); read by the failure report (diagnosis.py)
+        self.last_stop: tuple | None = None
 
     def constraint_set(self, constraints: Sequence[Constraint]) -> ConstraintSet:
         key = tuple(id(c) for c in constraints)
@@ -62,12 +65,18 @@ class Steering:
                 if project is not None:
                     q = project(q, rhs)
                     if q is None:
+                        self.last_stop = ("projection", out[-1], edge)
                         break
             else:
                 q = q1
                 if not cs.satisfied(q, rhs):
+                    self.last_stop = ("constraints", q, edge)
                     break
-            if (jumps and self.max_motion(out[-1], q) > DENSITY) or not free(q, allowed):
+            if jumps and self.max_motion(out[-1], q) > DENSITY:
+                self.last_stop = ("jump", q, edge)
+                break
+            if not free(q, allowed):
+                self.last_stop = ("collision", q, edge)
                 break
             out.append(q)
         return np.array(out), len(out) == steps + 1

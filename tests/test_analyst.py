@@ -130,6 +130,15 @@ STATIC = {
         ["the goal is already met at the start"],
         "goal {",
     ),
+    "door_blocked_by_a_wall_at_its_goal": (
+        "door",
+        [
+            ('"affordances/door.yaml"', '"affordances/door.yaml", "affordances/wall.yaml"'),
+            ("    door at (0, 0, 0)\n", "    door at (0, 0, 0)\n    wall at (0.17, 0.3, 0)\n"),
+        ],
+        ["the goal configuration is in collision: door and wall collide", "door/leaf_0 / wall/wall_0"],
+        "door.hinge = 60 deg",
+    ),
     "box_start_in_the_pr2": (
         "box_in_drawer",
         [("pr2 at (-1.4, 0.5, 0)", "pr2 at (-1.2, -0.05, 0)")],
@@ -139,12 +148,31 @@ STATIC = {
 }
 
 
+# obstacles for the door: a low wall its leaf meets at 60 deg, a post it sweeps through on the way there
+OBSTACLES = {"wall": "0.12 0.05 0.3", "post": "0.04 0.04 0.3"}
+OBSTACLE_URDF = """<?xml version="1.0"?>
+<robot name="{name}">
+  <link name="{name}">
+    <visual><origin xyz="0 0 0.15"/><geometry><box size="{size}"/></geometry></visual>
+    <collision><origin xyz="0 0 0.15"/><geometry><box size="{size}"/></geometry></collision>
+  </link>
+</robot>
+"""
+
+
 @pytest.fixture(scope="module")
 def corpus(tmp_path_factory) -> Path:
-    """A folder with the specs' affordance files and models, where the cases' tasks are written."""
+    """A folder with the specs' affordance files and models, where the cases' tasks are written, and the
+    obstacles and the big box some cases import."""
     root = tmp_path_factory.mktemp("analyst")
     shutil.copytree(SPECS / "affordances", root / "affordances")
     shutil.copytree(SPECS / "models", root / "models")
+    for name, size in OBSTACLES.items():
+        (root / "models" / f"{name}.urdf").write_text(OBSTACLE_URDF.format(name=name, size=size), "utf-8")
+        (root / "affordances" / f"{name}.yaml").write_text(
+            f"kind: environment\nname: {name}\nurdf: ../models/{name}.urdf\n", "utf-8"
+        )
+    big_box(root)
     return root
 
 
@@ -237,7 +265,6 @@ def big_box(root: Path) -> None:
 @pytest.mark.parametrize("name", sorted(FEASIBILITY))
 def test_feasibility_check_finds_the_transition_that_fails(name, corpus, capsys):
     spec, changes, fragments = FEASIBILITY[name]
-    big_box(corpus)
     path = write_case(corpus, name, spec, changes)
     code, out, err = run(capsys, "check", "--feasibility", path)
     assert code == 1, out + err
@@ -247,7 +274,7 @@ def test_feasibility_check_finds_the_transition_that_fails(name, corpus, capsys)
         assert fragment in verdict, f"{fragment!r} not in {verdict!r}"
 
 
-@pytest.mark.parametrize("spec", ["ur5_pick_place", "door", "pr2_door", "box_in_drawer"])
+@pytest.mark.parametrize("spec", sorted(p.stem for p in SPECS.glob("*.task")))
 def test_feasibility_check_passes_the_specs(spec, capsys):
     code, out, err = run(capsys, "check", "--feasibility", SPECS / f"{spec}.task")
     assert code == 0, out + err
@@ -267,16 +294,23 @@ REPORTED = {
         [('"affordances/box.yaml"', '"affordances/big_box.yaml"')],
         ["no `ur5.gripper grasps box.top` succeeded", "box/box_0 collided"],
     ),
+    "door_swing_blocked_by_a_post": (
+        "door",
+        [
+            ('"affordances/door.yaml"', '"affordances/door.yaml", "affordances/post.yaml"'),
+            ("    door at (0, 0, 0)\n", "    door at (0, 0, 0)\n    post at (0.26, 0.15, 0)\n"),
+        ],
+        ["the two trees never met", "most blocked paths stopped on door/leaf_0 / post/post_0"],
+    ),
 }
 
 
 @pytest.mark.parametrize("name", sorted(REPORTED))
 def test_failure_report_names_the_cause_and_is_in_the_plan_file(name, corpus, capsys):
     spec, changes, fragments = REPORTED[name]
-    big_box(corpus)
     path = write_case(corpus, name, spec, changes)
     out_file = corpus / f"{name}.plan.json"
-    code, out, err = run(capsys, path, "--time-limit", 4, "--no-rrd", "--out", out_file)
+    code, out, err = run(capsys, path, "--iterations", 200, "--time-limit", 10, "--no-rrd", "--out", out_file)
     assert code == 1, out + err
     first = out.splitlines()[0]
     assert first.startswith("why: ")

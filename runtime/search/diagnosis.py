@@ -14,7 +14,10 @@ from ..graph import Transition
 from ..model.collision import CollisionChecker
 from .roadmap import GOAL, START, Tree
 
-PAIRS_PER_TRANSITION = 200  # blocked paths whose colliding pair is looked up, per transition and tree
+# Blocked paths whose colliding pair is looked up (a sample: a lookup tests every pair, 2 ms on the PR2 scenes,
+# 80 times a collision check), per transition and tree, and per run
+PAIRS_PER_TRANSITION = 50
+PAIRS_PER_RUN = 400
 TREES = ("start", "goal")
 DEAD = 10  # attempts without one success that make a transition a cause
 
@@ -99,6 +102,7 @@ class Attempts:
         self.checker = checker
         self.tallies: dict[tuple[int, str, str], Tally] = {}
         self.goal_tries = Tally("goal", "", "goal configuration", "goal")
+        self.lookups = 0  # colliding pairs looked up so far
 
     def tally(self, tree: Tree, transition: Transition) -> Tally:
         key = (tree.index, transition.source.name, transition.name)
@@ -131,11 +135,17 @@ class Attempts:
         if reason == "projection":
             tally.projection["the path constraints"] += 1
             tally.stage[(step, "the path left its constraints")] += 1
-        elif reason == "collision" and sum(tally.blocked.values()) < PAIRS_PER_TRANSITION:
+        elif reason == "collision" and self._may_look_up(tally):
             self.collided(tally, self.checker.colliding_pairs(q, edge.allowed_contacts), step)
         else:
             tally.other[reason] += 1
             tally.stage[(step, f"the path stopped ({reason})")] += 1
+
+    def _may_look_up(self, tally: Tally) -> bool:
+        if sum(tally.blocked.values()) >= PAIRS_PER_TRANSITION or self.lookups >= PAIRS_PER_RUN:
+            return False
+        self.lookups += 1
+        return True
 
     def collided(self, tally: Tally, pairs, step: int = 0) -> None:
         """A configuration along edge `step` collided: `pairs` the colliding pairs (the first is kept)."""

@@ -66,6 +66,13 @@ def _blamed(task: st.TaskFile, scene: Scene, q: np.ndarray, block: str, pair: tu
         if isinstance(item, st.JointValue) and item.joint.text.replace(".", "/", 1) in between
     ]
     if setting and not _still_colliding(scene, q, between, pair):
+        parting = [  # the values that, put back to neutral alone, part the pair
+            item
+            for item in setting
+            if not _still_colliding(scene, q, {item.joint.text.replace(".", "/", 1)}, pair)
+        ]
+        if parting:  # the most extreme of them: nearest a limit, relative to the joint's range
+            return min(parting, key=lambda item: _to_limit(scene, item)).span
         return setting[-1].span
     return statement_of(task, block, owners[0], placement=True)
 
@@ -77,3 +84,11 @@ def _still_colliding(scene: Scene, q: np.ndarray, joints: set[str], pair: tuple[
         if name in joints:
             q[iq : iq + nq] = neutral[iq : iq + nq]
     return tuple(pair) in {tuple(p) for p in CollisionChecker(scene).colliding_pairs(q)}
+
+
+def _to_limit(scene: Scene, item: st.JointValue) -> float:
+    """How far the statement's value is from its joint's nearer limit, as a share of the joint's range."""
+    j = scene.model.joints[scene.joint_id(item.joint.text.replace(".", "/", 1))]
+    lo, hi = scene.model.lowerPositionLimit[j.idx_q], scene.model.upperPositionLimit[j.idx_q]
+    v = item.value.value
+    return min(v - lo, hi - v) / (hi - lo) if j.nq == 1 and hi > lo else 1.0

@@ -14,6 +14,9 @@ from .models import Models
 from .placements import place_hint
 from .resolved import Lock, SetJoints
 
+# [rad or m] a value this close beyond a limit is the limit: URDFs round pi (3.14159265 < 180 deg by 4e-9)
+LIMIT_SLACK = 1e-6
+
 
 class Joints:
     """Resolves the joint statements of a task against `models`; `free_flying`: the free-flying objects."""
@@ -36,13 +39,13 @@ class Joints:
             return SetJoints(item.span, ((self.model.names[jid], (float(np.cos(v)), float(np.sin(v)))),))
         if j.nq == 1:
             lo, hi = self.model.lowerPositionLimit[j.idx_q], self.model.upperPositionLimit[j.idx_q]
-            if not lo - 1e-9 <= v <= hi + 1e-9:
+            if not lo - LIMIT_SLACK <= v <= hi + LIMIT_SLACK:
                 raise CompileError(
                     f"{item.joint.text} = {written(self.text, item.value.span)} is outside the joint's limits",
                     item.value.span,
-                    f"{item.joint.text} goes from {_limits(j, lo, hi)}",
+                    f"{item.joint.text} goes from {_limits(j, lo, hi, v)}",
                 )
-            return SetJoints(item.span, ((self.model.names[jid], (v,)),))
+            return SetJoints(item.span, ((self.model.names[jid], (float(np.clip(v, lo, hi)),)),))
         if item.joint.parts[0] in self.free_flying:
             name = item.joint.parts[0]
             raise CompileError(
@@ -164,8 +167,13 @@ def _prismatic(joint) -> bool:
     return "Prismatic" in kind or kind in ("JointModelPX", "JointModelPY", "JointModelPZ")
 
 
-def _limits(joint, lo: float, hi: float) -> str:
-    """`lo` to `hi` with units: metres for a prismatic joint, degrees and radians for a revolute one."""
-    if _prismatic(joint):
-        return f"{lo:.4g} to {hi:.4g} m"
-    return f"{np.degrees(lo):.4g} to {np.degrees(hi):.4g} deg ({lo:.4g} to {hi:.4g} rad)"
+def _limits(joint, lo: float, hi: float, value: float) -> str:
+    """`lo` to `hi` with units (metres for a prismatic joint, degrees and radians for a revolute one), with
+    digits enough that the limit `value` went past does not read as `value` (`180 deg` beyond 179.9998 deg)."""
+    scale, unit = (1.0, "m") if _prismatic(joint) else (180 / np.pi, "deg")
+    near = lo if abs(value - lo) < abs(value - hi) else hi
+    digits = 4
+    while digits < 12 and f"{near * scale:.{digits}g}" == f"{value * scale:.{digits}g}":
+        digits += 1
+    text = f"{lo * scale:.{digits}g} to {hi * scale:.{digits}g} {unit}"
+    return text if unit == "m" else f"{text} ({lo:.{digits}g} to {hi:.{digits}g} rad)"

@@ -54,7 +54,8 @@ class TreeJoiner:
         return node.leaf if transition.edges[0].source is transition.edges[-1].target else None
 
     def _transitions_between(self, a_state, b_state) -> list[Transition]:
-        return [t for t in self.graph.transitions[a_state.name] if t.target is b_state]
+        """The transitions from a_state to b_state a join may take: not those of probability 0 (never)."""
+        return [t for t in self.graph.transitions[a_state.name] if t.target is b_state and t.probability > 0]
 
     def _try_join(self, a: int, b: int, transition: Transition):
         """Build the transition's path from node a of the start tree exactly to node b of the goal tree."""

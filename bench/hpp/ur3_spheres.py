@@ -29,8 +29,9 @@ the factory's default is 5 cm, with which seed 1 is solved in 16 s).
 Differences from HPP's benchmark script (hpp-python tests/benchmarks/ur3-spheres.py), to make the two
 planners' problems the same:
 - the ball's handle keeps the benchmark's mask (rotation about the approach axis free), read from the SRDF;
-- the UR3's joint bounds are the URDF's (+-pi on every joint; the benchmark narrows shoulder_pan to
-  [-pi, 4], shoulder_lift to [-pi, 0], elbow to [-2.6, 2.6]): a leafwise task cannot set joint bounds;
+- the UR3's joint bounds are the benchmark's where they narrow the URDF's (+-pi on every joint):
+  shoulder_lift in [-pi, 0], elbow in [-2.6, 2.6], on both sides (the task's `in` statements); the
+  benchmark's shoulder_pan [-pi, 4] goes beyond the URDF's pi, which both keep;
 - ManipulationPlanner (the benchmark's loop uses DiffusingPlanner), as the other bench/hpp/ scripts.
 
 Differences from the leafwise run that a reader of the numbers must keep in mind:
@@ -62,6 +63,8 @@ UR3_BASE = (0.0, 0.0, 0.75)  # `ur3 at (0, 0, 0.75)`, on the table top
 TABLE_BASE = (0.0, 0.0, 0.0)  # `table at (0, 0, 0)`
 ARM = dict(zip((f"ur3/{j}" for j in common.UR_JOINTS), (math.pi / 6, -math.pi / 2, math.pi / 2, 0.0, 0.0, 0.0),
                strict=True))  # HPP's q_init arm
+# The benchmark's arm bounds that narrow the URDF's (the task's `in` statements)
+ARM_BOUNDS = {"ur3/shoulder_lift_joint": [-math.pi, 0.0], "ur3/elbow_joint": [-2.6, 2.6]}
 SPHERES = ["sphere0", "sphere1"]
 # Ball root poses [x y z qx qy qz qw]. The table's surface frame is the top's centre (0, 0, 0.75), axes the
 # world's; a ball's centre is 2 cm above its contact square, whose contact frame, flipped onto the table, is
@@ -125,6 +128,8 @@ def _placements(robot, graph) -> dict:
 
 def load(robot):
     common.load(robot, "ur3", "anchor", common.erd("ur_description", "ur3_gripper"), at=UR3_BASE)
+    for joint, bounds in ARM_BOUNDS.items():
+        robot.setJointBounds(joint, bounds)
     for s in SPHERES:
         common.load(robot, s, "freeflyer", common.own("sphere"), bounds=BALL_BOUNDS)
     common.load(robot, "table", "anchor", common.own("table"), at=TABLE_BASE)

@@ -12,6 +12,7 @@ import pinocchio as pin
 from leafwise.runtime.model.scene import Scene
 
 from ..errors import CompileError
+from ..resolve.joints import prismatic
 from ..resolve.resolved import ResolvedTask
 from .configurations import Configurations
 from .workspace import bounds
@@ -37,6 +38,7 @@ def configure(resolved: ResolvedTask, visuals: bool = True) -> Configured:
     at_goal = q.copy()
     c.set(at_goal, resolved.goal.sets)
     limits = bounds(kinematics, q, at_goal, resolved.surfaces)
+    limits.update(_joint_bounds(kinematics, resolved, q))
     for rest in resolved.start.rests:
         c.rest(q, rest)
     template = q.copy()
@@ -50,3 +52,23 @@ def configure(resolved: ResolvedTask, visuals: bool = True) -> Configured:
     except (ValueError, RuntimeError) as err:
         raise CompileError(f"cannot load the scene's models: {err}", resolved.scene_span) from err
     return Configured(scene, q, template, free)
+
+
+def _joint_bounds(kinematics: Scene, resolved: ResolvedTask, q: np.ndarray) -> dict:
+    """The task's joint bounds as the Scene takes them; the start must lie inside them (a joint the scene
+    gives no value starts at its neutral value, which the bounds may exclude)."""
+    out = {}
+    for joint, bound in resolved.joint_bounds.items():
+        j = kinematics.model.joints[kinematics.joint_id(joint)]
+        iq = j.idx_q
+        if not bound.lower - 1e-9 <= q[iq] <= bound.upper + 1e-9:
+            written = joint.replace("/", ".", 1)
+            angle = not prismatic(j)
+            value = f"{np.degrees(q[iq]):.4g} deg" if angle else f"{q[iq]:.4g} m"
+            raise CompileError(
+                f"the start puts {written} at {value}, outside the bounds this statement gives it",
+                bound.span,
+                f"give {written} a value inside its bounds in the scene (`{written} = ...`)",
+            )
+        out[joint] = (np.array([bound.lower]), np.array([bound.upper]))
+    return out

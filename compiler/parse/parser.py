@@ -112,6 +112,17 @@ class _ToSyntax(Values):
     def locked(self, meta, children) -> st.Locked:
         return st.Locked(self._name(children[0], wildcard=True), self._span(meta))
 
+    def bounded(self, meta, children) -> st.Bounded:
+        lower, upper = self._numbers(children[1], JOINT_UNITS, "joint", "lower, upper")
+        kinds = {"angle" if str(q.unit) in ANGLE_UNITS else "length" for q in children[1].items if q.unit}
+        if len(kinds) > 1:
+            raise self._error(
+                "the two bounds of a joint are in units of different kinds",
+                children[1].span,
+                "write both as angles (deg, rad) for a revolute joint, or both as lengths (m, cm, mm)",
+            )
+        return st.Bounded(self._name(children[0]), lower, upper, self._span(meta), next(iter(kinds), None))
+
     # -- grasps, probabilities, planner --
 
     def allow(self, meta, children) -> st.GraspRule:

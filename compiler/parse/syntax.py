@@ -92,7 +92,19 @@ class Locked:
     span: Span
 
 
-SceneItem = Placed | OnSurface | JointValue | RobotConfig | Locked
+@dataclass(frozen=True)
+class Bounded:
+    """`<robot>.<joint> in (lower, upper)`: the joint stays within [lower, upper] (rad or m) all through the
+    task, inside its URDF limits; `kind`: "angle" or "length" as the units say, None when bare."""
+
+    joint: Name
+    lower: Number
+    upper: Number
+    span: Span
+    kind: str | None = None
+
+
+SceneItem = Placed | OnSurface | JointValue | RobotConfig | Locked | Bounded
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,7 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
     blocks = Blocks(models, cat, task.text)
     blocks.rests.surfaces(of(task.scene, st.OnSurface), of(task.goal, st.OnSurface), task.section(SCENE))
     allowed = grasp_rules(task.rules, cat, task.imports[0].span if task.imports else None)
+    joint_bounds = blocks.joints.bounds(of(task.scene, st.Bounded), of(task.goal, st.Bounded))
     start = blocks.scene(task.scene)
     _check_goal(task)
     goal = blocks.goal(task.goal)
@@ -54,6 +55,7 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
         kinds,
         edges,
         task.section(SCENE),
+        joint_bounds,
     )
 
 

@@ -8,11 +8,11 @@ import fnmatch
 import numpy as np
 import pinocchio as pin
 
-from ..errors import CompileError, names_hint, part_span, written
+from ..errors import CompileError, Span, names_hint, part_span, written
 from ..parse import syntax as st
 from .models import Models
 from .placements import place_hint
-from .resolved import Lock, SetJoints
+from .resolved import JointBound, Lock, SetJoints
 
 # [rad or m] a value this close beyond a limit is the limit: URDFs round pi (3.14159265 < 180 deg by 4e-9)
 LIMIT_SLACK = 1e-6
@@ -25,6 +25,7 @@ class Joints:
         self.models, self.model = models, models.model
         self.free_flying = list(free_flying)
         self.text = text
+        self.bounded: dict[str, JointBound] = {}  # the task's joint bounds, once `bounds` has read them
 
     def set(self, item: st.JointValue | st.RobotConfig) -> SetJoints:
         """The coordinates a joint value or a named configuration sets."""
@@ -39,11 +40,16 @@ class Joints:
             return SetJoints(item.span, ((self.model.names[jid], (float(np.cos(v)), float(np.sin(v)))),))
         if j.nq == 1:
             lo, hi = self.model.lowerPositionLimit[j.idx_q], self.model.upperPositionLimit[j.idx_q]
+            bound = self.bounded.get(self.model.names[jid])
+            if bound is not None:
+                lo, hi = bound.lower, bound.upper
             if not lo - LIMIT_SLACK <= v <= hi + LIMIT_SLACK:
+                what = "the task's bounds" if bound is not None else "the joint's limits"
+                where = f", as bounded at line {bound.span.line}" if bound is not None else ""
                 raise CompileError(
-                    f"{item.joint.text} = {written(self.text, item.value.span)} is outside the joint's limits",
+                    f"{item.joint.text} = {written(self.text, item.value.span)} is outside {what}",
                     item.value.span,
-                    f"{item.joint.text} goes from {_limits(j, lo, hi, v)}",
+                    f"{item.joint.text} goes from {_limits(j, lo, hi, v)}{where}",
                 )
             return SetJoints(item.span, ((self.model.names[jid], (float(np.clip(v, lo, hi)),)),))
         if item.joint.parts[0] in self.free_flying:
@@ -60,19 +66,75 @@ class Joints:
             "give values to revolute and prismatic joints",
         )
 
-    def _check_kind(self, item: st.JointValue, joint) -> None:
+    def _check_kind(self, item: st.JointValue | st.Bounded, joint) -> None:
         """A revolute or continuous joint takes an angle, a prismatic one a length: `90 cm` is not 0.9 rad."""
-        kind = "length" if _prismatic(joint) else "angle"
+        kind = "length" if prismatic(joint) else "angle"
         if item.kind is None or item.kind == kind:
             return
         what, wanted, units, bare = _JOINT_KINDS[kind]
         given = _JOINT_KINDS[item.kind][1]
+        if isinstance(item, st.Bounded):
+            lower, upper = item.lower.span, item.upper.span
+            value_span = Span(lower.path, lower.line, lower.column, upper.end_line, upper.end_column)
+            shown = f"{item.joint.text} in ({written(self.text, lower)}, {written(self.text, upper)})"
+        else:
+            value_span, shown = item.value.span, f"{item.joint.text} = {written(self.text, item.value.span)}"
         raise CompileError(
-            f"{item.joint.text} = {written(self.text, item.value.span)}: a {what} joint takes {wanted}, "
-            f"not {given}",
-            item.value.span,
+            f"{shown}: a {what} joint takes {wanted}, not {given}",
+            value_span,
             f"{item.joint.text} is a {what} joint: write its value in {units} (a bare number is in {bare})",
         )
+
+    # -- bounds ---------------------------------------------------------------------------------------------
+    def bounds(self, scene, goal) -> dict[str, JointBound]:
+        """Prefixed joint name -> its bounds for the task: `<robot>.<joint> in (lower, upper)` statements of
+        the scene, each narrowing a one-coordinate joint's URDF limits, once per joint."""
+        for item in goal:
+            raise CompileError(
+                "joint bounds belong in the scene",
+                item.span,
+                "a joint's bounds hold all through the task: move the line into `scene`",
+            )
+        for item in scene:
+            jid = self.models.joint(item.joint)
+            j, name = self.model.joints[jid], self.model.names[jid]
+            if j.nq != 1:
+                raise CompileError(
+                    f"joint {item.joint.text!r} has {j.nq} coordinates: only a revolute or prismatic joint "
+                    "with limits takes bounds",
+                    item.joint.span,
+                    "bound revolute and prismatic joints (an object's pose is bounded by the workspace)",
+                )
+            self._check_kind(item, j)
+            lo, hi = item.lower.value, item.upper.value
+            if not lo < hi:
+                raise CompileError(
+                    f"the bounds of {item.joint.text} are empty: the lower one is not below the upper one",
+                    item.lower.span,
+                    "write (lower, upper) with lower < upper",
+                )
+            limit_lo, limit_hi = (
+                self.model.lowerPositionLimit[j.idx_q],
+                self.model.upperPositionLimit[j.idx_q],
+            )
+            for value, number in ((lo, item.lower), (hi, item.upper)):
+                if not limit_lo - LIMIT_SLACK <= value <= limit_hi + LIMIT_SLACK:
+                    raise CompileError(
+                        f"{item.joint.text}'s bound {written(self.text, number.span)} is outside the joint's limits",
+                        number.span,
+                        f"a task's bounds narrow the URDF's: {item.joint.text} goes from "
+                        f"{_limits(j, limit_lo, limit_hi, value)}",
+                    )
+            if name in self.bounded:
+                first = self.bounded[name].span
+                line = self.text.splitlines()[first.line - 1].strip()
+                raise CompileError(
+                    f"joint {item.joint.text!r} is bounded twice",
+                    item.span,
+                    f"it is first bounded at line {first.line}: `{line}`; keep one",
+                )
+            self.bounded[name] = JointBound(float(max(lo, limit_lo)), float(min(hi, limit_hi)), item.span)
+        return dict(self.bounded)
 
     def _named(self, item: st.RobotConfig) -> SetJoints:
         """`<robot> config <name>`: the SRDF group state's coordinates of every joint of the robot."""
@@ -162,7 +224,7 @@ _JOINT_KINDS = {  # the unit kind a joint takes: its joint kind, the words, the 
 }
 
 
-def _prismatic(joint) -> bool:
+def prismatic(joint) -> bool:
     kind = joint.shortname()
     return "Prismatic" in kind or kind in ("JointModelPX", "JointModelPY", "JointModelPZ")
 
@@ -170,7 +232,7 @@ def _prismatic(joint) -> bool:
 def _limits(joint, lo: float, hi: float, value: float) -> str:
     """`lo` to `hi` with units (metres for a prismatic joint, degrees and radians for a revolute one), with
     digits enough that the limit `value` went past does not read as `value` (`180 deg` beyond 179.9998 deg)."""
-    scale, unit = (1.0, "m") if _prismatic(joint) else (180 / np.pi, "deg")
+    scale, unit = (1.0, "m") if prismatic(joint) else (180 / np.pi, "deg")
     near = lo if abs(value - lo) < abs(value - hi) else hi
     digits = 4
     while digits < 12 and f"{near * scale:.{digits}g}" == f"{value * scale:.{digits}g}":

@@ -70,6 +70,15 @@ class Lock:
 
 
 @dataclass(frozen=True)
+class JointBound:
+    """A `<robot>.<joint> in (lower, upper)` statement: the joint's range for the task [rad or m]."""
+
+    lower: float
+    upper: float
+    span: Span
+
+
+@dataclass(frozen=True)
 class RobotWide:
     """A robot's `constraints:` entry with its frames found: `frame` relative to `relative_to` (None: the
     world) on `rows` (`pose`), or the robot's centre of mass below `root_joint` (`com`)."""
@@ -117,3 +126,4 @@ class ResolvedTask:
     kind_weights: dict[str, Weight] = field(default_factory=dict)
     edge_weights: dict[str, Weight] = field(default_factory=dict)
     scene_span: Span | None = None  # the scene block, for a model that fails to load
+    joint_bounds: dict[str, JointBound] = field(default_factory=dict)  # prefixed joint -> its task range

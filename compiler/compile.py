@@ -14,7 +14,7 @@ from leafwise.runtime.search.problem import Goal, PlannerSettings, Problem
 from .check import Facts, check_free, check_moves, check_reach, check_reachable
 from .configure import Configured, configure
 from .graph.builder import graph_data
-from .graph.modes import rest_state_name
+from .graph.modes import goal_state_name, rest_state_name
 from .graph.prune import Pruned, prune
 from .graph.spec import graph_spec
 from .language import planner_settings
@@ -59,7 +59,7 @@ def compile_task(path: str, visuals: bool = True) -> CompiledTask:
     facts = Facts(task, resolved, spec, scene, q_start, template, free)
     check_moves(facts)
     start_name = rest_state_name(spec, resolved.start_rests)
-    goal_name = rest_state_name(spec, resolved.goal_rests)
+    goal_name = goal_state_name(spec, resolved.goal_grasps, resolved.goal_rests)
     data = graph_data(spec)
     check_reachable(task, data, start_name, goal_name)
     data, pruned = prune(data, start_name, goal_name)

@@ -48,7 +48,7 @@ def check_moves(facts: Facts) -> None:
                 _why_not_grasped(task, obj, handles),
             )
     robot_set = np.abs(np.where(free, 0.0, template - q_start)).max() > MOVED if free.size else False
-    if not moved and not robot_set:
+    if not moved and not robot_set and not resolved.goal_grasps:
         raise CompileError(
             "the goal is already met at the start: it puts every object and joint where the scene does",
             task.section("goal"),

@@ -46,6 +46,10 @@ def configure(resolved: ResolvedTask, visuals: bool = True) -> Configured:
     for rest in resolved.goal.rests:
         c.rest(template, rest)
     free = c.free(touched)
+    for _, handle in resolved.goal_grasps:  # a held object's pose at the goal is the grasp's: left free
+        obj = handle.split(".", 1)[0]
+        if obj in resolved.resting:
+            free[c.coordinates(f"{obj}/root_joint")] = True
     c.keep_locked(free, resolved.locks, template, q, resolved.goal.sets)
     try:
         scene = Scene(resolved.models, resolved.package_dirs, resolved.frames, visuals, bounds=limits)

@@ -65,3 +65,10 @@ def several_surfaces(spec: GraphSpec) -> frozenset[str]:
 def rest_state_name(spec: GraphSpec, rests: dict[str, str]) -> str:
     """The state where nothing is held and each free-flying object rests where `rests` says."""
     return state_name((), tuple(sorted(rests.items())), several_surfaces(spec))
+
+
+def goal_state_name(spec: GraphSpec, grasps, rests: dict[str, str]) -> str:
+    """The state where the (gripper, handle) pairs `grasps` are held and the other objects rest as `rests`."""
+    order = [g.name for g in spec.grippers]
+    held = tuple(sorted(grasps, key=lambda p: order.index(p[0])))
+    return state_name(held, tuple(sorted(rests.items())), several_surfaces(spec))

@@ -112,6 +112,9 @@ class _ToSyntax(Values):
     def locked(self, meta, children) -> st.Locked:
         return st.Locked(self._name(children[0], wildcard=True), self._span(meta))
 
+    def holding(self, meta, children) -> st.Holding:
+        return st.Holding(self._name(children[0]), self._name(children[1]), self._span(meta))
+
     def bounded(self, meta, children) -> st.Bounded:
         lower, upper = self._numbers(children[1], JOINT_UNITS, "joint", "lower, upper")
         kinds = {"angle" if str(q.unit) in ANGLE_UNITS else "length" for q in children[1].items if q.unit}

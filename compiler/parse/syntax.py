@@ -104,7 +104,16 @@ class Bounded:
     kind: str | None = None
 
 
-SceneItem = Placed | OnSurface | JointValue | RobotConfig | Locked | Bounded
+@dataclass(frozen=True)
+class Holding:
+    """`<robot>.<gripper> grasps <object>.<handle>` in the goal: the task ends with the handle held."""
+
+    gripper: Name
+    handle: Name
+    span: Span
+
+
+SceneItem = Placed | OnSurface | JointValue | RobotConfig | Locked | Bounded | Holding
 
 
 @dataclass(frozen=True)

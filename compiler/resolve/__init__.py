@@ -11,6 +11,7 @@ from ..language import GOAL, SCENE
 from ..parse import syntax as st
 from .blocks import Blocks, of
 from .catalogue import catalogue
+from .holds import goal_grasps
 from .imports import frame_specs, load_imports, model_specs
 from .models import Models
 from .placements import root_placements
@@ -35,6 +36,16 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
     goal = blocks.goal(task.goal)
     locks = blocks.joints.locks(of(task.scene, st.Locked), of(task.goal, st.Locked))
     start_rests = {r.object: r.surface for r in start.rests}
+    held = goal_grasps(
+        of(task.scene, st.Holding),
+        of(task.goal, st.Holding),
+        of(task.goal, st.OnSurface),
+        cat,
+        allowed,
+        task.text,
+    )
+    held_objects = {cat.handles[h] for _, h in held}
+    goal_rests = {**start_rests, **{r.object: r.surface for r in goal.rests}}
     kinds, edges = weights(task.probabilities)
     return ResolvedTask(
         task.path,
@@ -48,7 +59,7 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
         start,
         goal,
         start_rests,
-        {**start_rests, **{r.object: r.surface for r in goal.rests}},
+        {o: s for o, s in goal_rests.items() if o not in held_objects},
         locks,
         robot_wide(models),
         allowed,
@@ -56,6 +67,7 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
         edges,
         task.section(SCENE),
         joint_bounds,
+        held,
     )
 
 

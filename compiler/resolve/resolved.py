@@ -106,7 +106,8 @@ class ResolvedTask:
     frames for grippers, handles and surfaces), `affordances` what each model offers (robots, then objects,
     then environments); `resting` the surfaces each free-flying object may rest on (the scene's first, then
     the goal's); `start` and `goal` the statements that make the two configurations; `locks` the joints the
-    task locks; `allowed` the (gripper, handle) pairs the grasp rules allow; the written weights."""
+    task locks; `allowed` the (gripper, handle) pairs the grasp rules allow; the written weights; the
+    joints' bounds; `goal_grasps` the pairs held at the goal (`goal_rests` then leaves their objects out)."""
 
     path: str
     text: str
@@ -127,3 +128,4 @@ class ResolvedTask:
     edge_weights: dict[str, Weight] = field(default_factory=dict)
     scene_span: Span | None = None  # the scene block, for a model that fails to load
     joint_bounds: dict[str, JointBound] = field(default_factory=dict)  # prefixed joint -> its task range
+    goal_grasps: tuple[tuple[str, str], ...] = ()  # (gripper, handle) the goal holds, in gripper order

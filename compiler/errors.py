@@ -8,7 +8,7 @@ import difflib
 import os
 import stat
 
-from leafwise.errors import CompileError, LeafwiseError, Span
+from leafwise.errors import CompileError, LeafwiseError, ModelFileError, Span
 
 __all__ = [
     "MAX_FILE_BYTES",
@@ -16,6 +16,7 @@ __all__ = [
     "LeafwiseError",
     "Span",
     "closest",
+    "model_file_error",
     "names_hint",
     "part_span",
     "read_limited",
@@ -55,6 +56,13 @@ _LIMIT_HINT = f"the limit is {MAX_FILE_BYTES // 1000} kB; is this the file you m
 def _too_large(path, what: str, size: int | None) -> str:
     size_text = f" ({size / 1000:.0f} kB)" if size is not None else ""
     return f"{what} '{os.fspath(path)}' is too large{size_text}"
+
+
+def model_file_error(err: ModelFileError, fallback: Span | None) -> CompileError:
+    """The located CompileError of a model file that did not load whole: at its element, or at `fallback`
+    (the affordance file's `urdf:`) when the error is about the file as a whole."""
+    span = err.span()
+    return CompileError(err.message if span else str(err), span or fallback, err.hint)
 
 
 def closest(name: str, candidates, n: int = 6) -> list[str]:

@@ -9,6 +9,7 @@ LeafwiseError                  what leafwise raises on purpose
 │   └── PlanFileError          a file that is not a readable plan (`plan verify`)
 └── RuntimeFault               the runtime was handed what it cannot work with; carries its evidence
     ├── ModelError             a model, a frame, a joint or a polygon the runtime cannot use
+    │   └── ModelFileError     a model file (URDF) that does not load whole: the file, line, column
     ├── GraphError             a constraint graph that breaks its own rules
     ├── SettingsError          a planner or solver setting out of its range
     └── ProjectionError        the projector's linear algebra broke down (the constraints named)
@@ -132,6 +133,33 @@ class RuntimeFault(LeafwiseError):
 class ModelError(RuntimeFault, ValueError):
     """A model, frame, joint or polygon the runtime cannot use (an unknown name, a joint that cannot be
     locked, a degenerate support polygon)."""
+
+
+class ModelFileError(ModelError):
+    """A model file that does not load whole (missing, not XML, an element its parser dropped): the
+    evidence is the file, the element's 1-based line and column (None: the file as a whole), the offending
+    text's width and a hint; the compiler shows it as a located error."""
+
+    def __init__(
+        self,
+        message: str,
+        path: str,
+        line: int | None,
+        column: int | None,
+        width: int | None = None,
+        hint: str | None = None,
+    ):
+        where = f"{path}:{line}:{column}: " if line is not None else ""
+        super().__init__(where + message)
+        self.message, self.path, self.line, self.column = message, path, line, column
+        self.width, self.hint = width, hint
+
+    def span(self) -> Span | None:
+        """The element's span (None when the error is about the file as a whole)."""
+        if self.line is None:
+            return None
+        end = self.column + self.width if self.width else None
+        return Span(self.path, self.line, self.column, self.line if end else None, end)
 
 
 class UnknownName(ModelError, KeyError):

@@ -9,9 +9,10 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from leafwise.errors import ModelFileError
 from leafwise.runtime.model.scene import Scene
 
-from ..errors import CompileError
+from ..errors import CompileError, model_file_error
 from ..resolve.resolved import ResolvedTask
 from .configurations import Configurations
 from .workspace import bounds
@@ -47,6 +48,8 @@ def configure(resolved: ResolvedTask, visuals: bool = True) -> Configured:
     c.keep_locked(free, resolved.locks, template, q, resolved.goal.sets)
     try:
         scene = Scene(resolved.models, resolved.package_dirs, resolved.frames, visuals, bounds=limits)
+    except ModelFileError as err:
+        raise model_file_error(err, resolved.scene_span) from err
     except (ValueError, RuntimeError) as err:
         raise CompileError(f"cannot load the scene's models: {err}", resolved.scene_span) from err
     return Configured(scene, q, template, free)

@@ -3,12 +3,13 @@ may use of them, each lookup raising the located error of a name that is not the
 
 from __future__ import annotations
 
+from leafwise.errors import ModelFileError
 from leafwise.runtime.model.scene import FrameSpec, ModelSpec, Scene
 
 from ..affordances.loader import LoadedAffordance, check_names
 from ..affordances.models import Robot
 from ..affordances.packages import package_dirs
-from ..errors import CompileError, Span, names_hint, part_span
+from ..errors import CompileError, Span, model_file_error, names_hint, part_span
 from ..parse import syntax as st
 
 
@@ -17,6 +18,9 @@ def kinematics(specs, frames, loaded: dict[str, LoadedAffordance], scene_span: S
     affordance file names but its model lacks is reported at the file."""
     try:
         return Scene(specs, package_dirs(), frames, visuals=False, geometry=False)
+    except ModelFileError as err:
+        owner = next((item for item in loaded.values() if str(item.urdf) == err.path), None)
+        raise model_file_error(err, owner.span("urdf") if owner else scene_span) from err
     except KeyError as err:  # a frame's parent missing: check_names reports it with a span below
         scene = Scene(specs, package_dirs(), visuals=False, geometry=False)
         for name, item in loaded.items():

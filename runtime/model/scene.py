@@ -10,6 +10,8 @@ import pinocchio as pin
 
 from leafwise.errors import UnknownName
 
+from .urdf import load_checked
+
 IDENTITY_POSE = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
 
 
@@ -79,16 +81,18 @@ def _load(spec: ModelSpec, package_dirs: Sequence[str], visuals: bool, geometry:
         kwargs["root_joint"] = root
         kwargs["root_joint_name"] = "root_joint"
     if not geometry:
-        (model,) = pin.buildModelsFromUrdf(spec.urdf, geometry_types=[], **kwargs)
+        (model,) = load_checked(
+            spec.urdf, lambda: pin.buildModelsFromUrdf(spec.urdf, geometry_types=[], **kwargs)
+        )
         coll, vis = pin.GeometryModel(), pin.GeometryModel()
         _prefix(model, coll, vis, spec.prefix)
         return model, coll, vis
     if visuals:
-        model, coll, vis = pin.buildModelsFromUrdf(spec.urdf, **kwargs)
+        model, coll, vis = load_checked(spec.urdf, lambda: pin.buildModelsFromUrdf(spec.urdf, **kwargs), 1)
     else:
-        model, coll = pin.buildModelsFromUrdf(
-            spec.urdf, geometry_types=[pin.GeometryType.COLLISION], **kwargs
-        )
+        types = [pin.GeometryType.COLLISION]
+        build = lambda: pin.buildModelsFromUrdf(spec.urdf, geometry_types=types, **kwargs)  # noqa: E731
+        model, coll = load_checked(spec.urdf, build, 1)
         vis = pin.GeometryModel()
     for g in coll.geometryObjects:
         if isinstance(g.geometry, pin.coal.BVHModelBase):

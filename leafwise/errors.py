@@ -11,12 +11,12 @@ LeafwiseError                  what leafwise raises on purpose
     ├── ModelError             a model, a frame, a joint or a polygon the runtime cannot use
     │   └── ModelFileError     a model file (URDF) that does not load whole: the file, line, column
     ├── GraphError             a constraint graph that breaks its own rules
-    ├── SettingsError          a planner or solver setting out of its range
-    └── ProjectionError        the projector's linear algebra broke down (the constraints named)
+    └── SettingsError          a planner or solver setting out of its range
 ```
 
 Planning that fails is not an error (the planner returns an unsolved result); a projection that does not
-converge is not one either: `ConstraintSet.failure` says why (`ProjectionFailure`).
+converge is not one either, nor is one whose linear algebra breaks down (a NaN or infinity in a Jacobian):
+`ConstraintSet.failure` says why (`ProjectionFailure`).
 """
 
 from __future__ import annotations
@@ -181,17 +181,10 @@ class SettingsError(RuntimeFault, ValueError):
     """A planner or solver setting out of its range (the CLI and the compiler check the user's first)."""
 
 
-class ProjectionError(RuntimeFault, ArithmeticError):
-    """The projector's damped normal equations cannot be factored (a NaN or infinity in a Jacobian)."""
-
-    def __init__(self, message: str, constraints: tuple[str, ...] = ()):
-        super().__init__(message + (f" (constraints: {', '.join(constraints)})" if constraints else ""))
-        self.constraints = constraints
-
-
 @dataclass(frozen=True)
 class ProjectionFailure:
-    """Why a projection gave up: `reason` (stalled, diverged, iterations, bounds: an explicit output
+    """Why a projection gave up: `reason` (stalled, diverged, iterations, singular: a NaN or infinity in
+    the error or the Jacobian, normal equations that cannot be factored, bounds: an explicit output
     outside its joint's bounds, leaf: a leaf value off its constraint), the worst constraint and its
     residual (infinity norm of its rows)."""
 

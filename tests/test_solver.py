@@ -279,3 +279,20 @@ def test_the_stall_rule_keeps_most_converging_projections():
     kept = [r.q is not None for r in runs("grasp at rest", "uniform")]
     without = [patient.run(r.q0, r.rhs)[0] is not None for r in runs("grasp at rest", "uniform")]
     assert sum(kept) >= 0.85 * sum(without), (sum(kept), sum(without))
+
+
+@pytest.mark.filterwarnings("ignore:overflow encountered")
+@pytest.mark.parametrize("far", [1e6, 1e200, np.inf, np.nan], ids=["1000km", "1e200", "inf", "nan"])
+def test_a_numerical_breakdown_is_a_failed_projection_not_an_exception(far):
+    """A target 1000 km away (normal equations that lose their damping), one whose squared error overflows,
+    an infinite or NaN one: `project` returns None and says why; the planner draws again."""
+    p = problem("grasp at rest")
+    cs = p.constraints
+    rng = np.random.default_rng(3)
+    rhs = list(p.rhs(rng))
+    rhs[2] = np.array([far, 0.0, 0.0])  # the complement's (x, y, yaw) on the table's top
+    q, _ = cs.run(sample_configuration(p.scene.model, rng), tuple(rhs))
+    assert q is None
+    assert cs.failure is not None and cs.failure.reason in ("singular", "stalled", "diverged", "iterations")
+    if not np.isfinite(far) or far > 1e100:
+        assert cs.failure.reason == "singular", cs.failure

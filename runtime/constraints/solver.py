@@ -135,7 +135,7 @@ class ConstraintSet:
             if r > worst[1]:
                 worst = (c.name, r)
             start += c.dim
-        return ProjectionFailure(reason, *worst)
+        return ProjectionFailure(reason, *worst) if worst[0] is not None else ProjectionFailure(reason)
 
     def _refuse(self, refused: tuple) -> None:
         """An explicit form could not be written: which one and why."""

@@ -17,6 +17,7 @@ __all__ = [
     "Span",
     "closest",
     "model_file_error",
+    "not_utf8",
     "names_hint",
     "part_span",
     "read_limited",
@@ -56,6 +57,26 @@ _LIMIT_HINT = f"the limit is {MAX_FILE_BYTES // 1000} kB; is this the file you m
 def _too_large(path, what: str, size: int | None) -> str:
     size_text = f" ({size / 1000:.0f} kB)" if size is not None else ""
     return f"{what} '{os.fspath(path)}' is too large{size_text}"
+
+
+def not_utf8(path: str | os.PathLike, what: str) -> CompileError:
+    """The located error of a `what` ("task file") that is not UTF-8: at its first byte that is not, the
+    line shown with U+FFFD in its place."""
+    with open(path, "rb") as file:
+        data = file.read(MAX_FILE_BYTES + 1)
+    try:
+        data.decode("utf-8")
+        start, bad = len(data), b""
+    except UnicodeDecodeError as err:
+        start, bad = err.start, data[err.start : err.end]
+    line_start = data.rfind(b"\n", 0, start) + 1
+    column = len(data[line_start:start].decode("utf-8", "replace")) + 1
+    return CompileError(
+        f"{what} '{os.fspath(path)}' is not UTF-8 text: byte {bad.hex() or '?'} cannot start a character",
+        Span(os.fspath(path), data.count(b"\n", 0, start) + 1, column),
+        f"save the {what} as UTF-8",
+        source=data.decode("utf-8-sig", "replace"),
+    )
 
 
 def model_file_error(err: ModelFileError, fallback: Span | None) -> CompileError:

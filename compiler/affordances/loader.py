@@ -8,7 +8,7 @@ from pathlib import Path
 import yaml
 from pydantic import ValidationError
 
-from ..errors import CompileError, Span, names_hint, read_limited
+from ..errors import CompileError, Span, names_hint, not_utf8, read_limited
 from .models import AFFORDANCE_ADAPTER, Environment, Object, Robot
 from .packages import UnresolvedPath, resolve_path
 from .srdf import read_srdf_tags
@@ -62,7 +62,9 @@ def _read(path: Path, span: Span | None) -> str:
         names = sorted(p.name for p in path.iterdir() if p.suffix in (".yaml", ".yml"))
         hint = f"import one of its files: {', '.join(names)}" if names else "it holds no .yaml file"
         raise CompileError(f"'{path}' is a folder, not an affordance file", span, hint) from err
-    except (OSError, UnicodeDecodeError) as err:
+    except UnicodeDecodeError as err:
+        raise not_utf8(path, "affordance file") from err
+    except OSError as err:
         raise CompileError(f"cannot read affordance file '{path}': {err}", span) from err
 
 

@@ -18,6 +18,8 @@ from pydantic import (
 )
 from pydantic_core import PydanticCustomError
 
+from ..language import MAX_LENGTH
+
 IDENTITY: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)  # [x, y, z, qx, qy, qz, qw]
 QUATERNION_TOLERANCE = 1e-3  # accepted |‖q‖ - 1| before normalising
 PLANARITY_TOLERANCE = 1e-6  # accepted distance to the polygon's plane, relative to the polygon's size
@@ -41,17 +43,22 @@ def _unit_direction(vector: tuple[float, float, float]) -> tuple[float, float, f
 
 
 Finite = Annotated[float, Field(allow_inf_nan=False)]  # `.nan`, `.inf`, `1e400`: an error, not a value
+# [m] a coordinate: finite and within MAX_LENGTH (1e308 m overflows the geometry's squares)
+Length = Annotated[float, Field(allow_inf_nan=False, ge=-MAX_LENGTH, le=MAX_LENGTH)]
 Pose = Annotated[
-    tuple[Finite, Finite, Finite, Finite, Finite, Finite, Finite],
+    tuple[Length, Length, Length, Finite, Finite, Finite, Finite],
     AfterValidator(_normalised_pose),
     Field(description="[x, y, z, qx, qy, qz, qw]: translation [m] then unit quaternion (pinocchio XYZQUAT)"),
 ]
 Direction = Annotated[tuple[Finite, Finite, Finite], AfterValidator(_unit_direction)]
 Mask = tuple[bool, bool, bool, bool, bool, bool]  # constrained rows: translation x y z, rotation x y z
-Point = tuple[Finite, Finite, Finite]  # [m]
+Point = tuple[Length, Length, Length]  # [m]
 Name = Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_\-]*$", description="an identifier")]
 Clearance = Annotated[
-    float, Field(ge=0.0, allow_inf_nan=False, description="[m] distance kept at pregrasp or preplace")
+    float,
+    Field(
+        ge=0.0, le=MAX_LENGTH, allow_inf_nan=False, description="[m] distance kept at pregrasp or preplace"
+    ),
 ]
 
 _FROZEN = ConfigDict(extra="forbid", frozen=True)
@@ -82,7 +89,7 @@ class Handle(BaseModel):
         description="unit direction, in the handle frame, the gripper moves along to grasp"
     )
     mask: Mask = Field(default=(True,) * 6, description="constrained rows: translation xyz, rotation xyz")
-    offset: Finite = Field(
+    offset: Length = Field(
         default=0.0, description="[m] gripper held this far before the handle along approach"
     )
 

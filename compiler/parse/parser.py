@@ -12,7 +12,7 @@ import lark
 from lark import Token, v_args
 from lark.exceptions import UnexpectedInput, VisitError
 
-from ..errors import CompileError, Span, names_hint, read_limited
+from ..errors import CompileError, Span, names_hint, not_utf8, read_limited
 from ..language import (
     ANGLE_UNITS,
     BLOCKS,
@@ -63,7 +63,7 @@ def parse_file(path: str | os.PathLike) -> st.TaskFile:
             f"'{path}' is a directory, not a task file", hint="give the path of a .task file"
         ) from err
     except UnicodeDecodeError as err:
-        raise CompileError(f"'{path}' is not UTF-8 text", hint="save the task file as UTF-8") from err
+        raise not_utf8(path, "task file") from err
     except OSError as err:
         raise CompileError(
             f"cannot read '{path}': {err.strerror}", hint="check the file's permissions"

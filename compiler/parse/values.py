@@ -10,10 +10,9 @@ import lark
 from lark import Token, v_args
 
 from ..errors import CompileError, Span, names_hint
-from ..language import ANGLE_UNITS, LENGTH_UNITS
+from ..language import ANGLE_UNITS, LENGTH_UNITS, MAX_LENGTH
 from . import syntax as st
 
-MAX_LENGTH = 1e4  # [m] a task's positions and lengths: a scene is metres across, never kilometres
 _FINITE_HINT = "a number is finite: at most about 1.8e308 once its unit is applied"
 QUATERNION_MIN_NORM = 1e-9  # a quaternion is normalised; one shorter than this is written by mistake
 

@@ -7,8 +7,10 @@ run, check, graph, verify; sweep.py: sweep); those call the library and print, a
 from __future__ import annotations
 
 import argparse
+import difflib
 import signal
 import sys
+from pathlib import Path
 
 from leafwise.compiler.errors import names_hint
 from leafwise.errors import LeafwiseError, UsageError, UserError
@@ -23,14 +25,16 @@ class _Parser(argparse.ArgumentParser):
     """argparse whose mistakes become one UsageError (exit 2, with a hint), not a usage dump."""
 
     def error(self, message: str):
-        flags = _flags(self)
-        hint = "run `plan --help` for the usage"
-        if message.startswith("unrecognized arguments:"):
-            bad = message.split(":", 1)[1].split()[0]
-            if bad.startswith("-"):
-                hint = names_hint("flag", bad.split("=")[0], flags)
-                message = f"unknown flag {bad.split('=')[0]!r}"
-        raise UsageError(message, None, hint)
+        raise UsageError(message, None, "run `plan --help` for the usage")
+
+    def unknown(self, extra: list[str], command: str | None) -> UsageError:
+        """The error of arguments no flag took: an unknown flag (the subcommand's flags as the hint) or one
+        positional argument too many."""
+        sub = self.subcommands.choices.get(command, self) if command else self
+        bad = extra[0].split("=")[0]
+        if bad.startswith("-"):
+            return UsageError(f"unknown flag {bad!r}", None, names_hint("flag", bad, _flags(sub)))
+        return UsageError(f"unexpected argument {bad!r}", None, sub.format_usage().strip())
 
 
 def _flags(parser: argparse.ArgumentParser) -> list[str]:
@@ -67,13 +71,28 @@ def _parser() -> _Parser:
     verify.add_argument("--task", help="the .task file (default: the one the plan names)")
     verify.add_argument("--quiet", action="store_true")
     sweep.add_parser(sub)
+    p.subcommands = sub
     return p
+
+
+def _misspelt_command(word: str) -> bool:
+    """`chek`: a word close to a subcommand, not a file (`plan SPEC` runs a spec)."""
+    if word.startswith("-") or "." in word or "/" in word or Path(word).exists():
+        return False
+    return bool(difflib.get_close_matches(word, SUBCOMMANDS, n=1, cutoff=0.7))
 
 
 def _args(argv: list[str]) -> argparse.Namespace:
     if argv and argv[0] not in SUBCOMMANDS and argv[0] not in ("-h", "--help"):
+        if _misspelt_command(argv[0]):
+            raise UsageError(
+                f"unknown command {argv[0]!r}", None, names_hint("command", argv[0], SUBCOMMANDS)
+            )
         argv = ["run", *argv]
-    args = _parser().parse_args(argv)
+    parser = _parser()
+    args, extra = parser.parse_known_args(argv)
+    if extra:
+        raise parser.unknown(extra, args.command)
     if args.command is None:
         raise UsageError(
             "nothing to do",

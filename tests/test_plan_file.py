@@ -115,7 +115,7 @@ def test_read_rejects_other_formats(tmp_path):
     with pytest.raises(PlanFileError, match="something/2"):
         read_plan(path)
     path.write_text("{not json")
-    with pytest.raises(PlanFileError, match="cannot read"):
+    with pytest.raises(PlanFileError, match="not JSON"):
         read_plan(path)
 
 

@@ -71,6 +71,8 @@ def _read(path: Path, span: Span | None) -> str:
 # ---- YAML with positions -------------------------------------------------------------------------
 
 
+YAML_HINT = "an affordance file is YAML: `key: value` lines, lists as `- item` or [a, b], indented by spaces"
+YAML_TAB_HINT = "YAML indents with spaces only: replace the tab by spaces"
 MAX_DEPTH = 50  # nested mappings and lists; the deepest of specs/affordances is 5
 
 
@@ -128,7 +130,8 @@ def _compose(text: str, path: str) -> tuple[object, dict[tuple, Span], dict[tupl
         data = loader.construct_document(node) if node is not None else None
     except yaml.MarkedYAMLError as err:
         problem = f"{err.problem} ({err.context})" if err.context else str(err.problem)
-        raise CompileError(f"invalid YAML: {problem}", _mark_span(err, text, path), source=text) from err
+        hint = YAML_TAB_HINT if "'\\t'" in problem else YAML_HINT
+        raise CompileError(f"invalid YAML: {problem}", _mark_span(err, text, path), hint, text) from err
     finally:
         loader.dispose()
     spans: dict[tuple, Span] = {}
@@ -162,7 +165,12 @@ def _walk(node: yaml.Node, key: tuple, path: str, spans: dict, key_spans: dict) 
         for key_node, value_node in node.value:
             child = key + (key_node.value,)
             if child in key_spans:
-                raise CompileError(f"key '{key_node.value}' is written twice", _span(key_node, path))
+                first = key_spans[child]
+                raise CompileError(
+                    f"key '{key_node.value}' is written twice",
+                    _span(key_node, path),
+                    f"it is first written at line {first.line}; keep one (YAML would keep the last silently)",
+                )
             key_spans[child] = _span(key_node, path)
             _walk(value_node, child, path, spans, key_spans)
     elif isinstance(node, yaml.SequenceNode):

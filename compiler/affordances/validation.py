@@ -5,6 +5,7 @@ from __future__ import annotations
 import yaml
 
 from ..errors import CompileError, Span, names_hint
+from ..language import MAX_LENGTH
 from .models import ContactSurface, Environment, Gripper, Handle, Object, Robot
 
 KINDS = {"robot": Robot, "object": Object, "environment": Environment}
@@ -18,6 +19,8 @@ FIELD_HINTS = {
     "polygon": "a polygon is >= 3 points [x, y, z] in the link frame: planar, convex, "
     "counter-clockwise seen from outside (the right-hand rule gives the outward normal)",
     "name": "names use letters, digits, '_' and '-', and start with a letter or '_'",
+    "clearance": "a clearance is a distance [m] from 0 to 10000: how far the gripper stays at pregrasp",
+    "offset": "an offset is a distance [m]: how far before the handle the gripper holds it",
 }
 
 FINITE_HINT = "write a finite number: .nan, .inf and numbers beyond 1.8e308 have no meaning here"
@@ -97,8 +100,9 @@ def _describe(error: dict, loc: tuple, data, kind: str | None) -> tuple[str, str
         where = f"in {owner}" if key in message else f"in the {key} of {owner}"
         return f"{message} {where}", FIELD_HINTS.get(key)
     subject = owner if loc == _entry_loc(loc) else f"{key} of {owner}"
-    if kind_name == "finite_number":
-        return f"{subject}: {_phrase(error)}", FIELD_HINTS.get(key, FINITE_HINT)
+    if kind_name == "finite_number":  # a distance's hint says its range; what .inf means is said here
+        hint = FINITE_HINT if key in ("clearance", "offset") else FIELD_HINTS.get(key, FINITE_HINT)
+        return f"{subject}: {_phrase(error)}", hint
     return f"{subject}: {_phrase(error)}", FIELD_HINTS.get(key)
 
 
@@ -122,6 +126,9 @@ def _phrase(error: dict) -> str:
         "string_pattern_mismatch": "is not a name",
         "finite_number": "should be a finite number",
         "greater_than_equal": f"should be >= {error.get('ctx', {}).get('ge')}",
+        "less_than_equal": f"should be at most {error.get('ctx', {}).get('le'):g} m (10 km)"
+        if error.get("ctx", {}).get("le") == MAX_LENGTH
+        else f"should be <= {error.get('ctx', {}).get('le')}",
     }
     if error["type"] in phrases:
         return f"{phrases[error['type']]}, got {shown}"

@@ -24,10 +24,11 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
     loaded = _imports(task)
     specs = model_specs(loaded, root_placements(of(task.scene, st.Placed), loaded, task.text))
     frames = frame_specs(loaded)
-    models = Models(specs, frames, loaded, task.section(SCENE))
+    scene_span = task.section(SCENE) or Span(task.path, 1, 1)  # a task without a scene: its first line
+    models = Models(specs, frames, loaded, scene_span)
     cat = catalogue(loaded)
     blocks = Blocks(models, cat, task.text)
-    blocks.rests.surfaces(of(task.scene, st.OnSurface), of(task.goal, st.OnSurface), task.section(SCENE))
+    blocks.rests.surfaces(of(task.scene, st.OnSurface), of(task.goal, st.OnSurface), scene_span)
     allowed = grasp_rules(task.rules, cat, task.imports[0].span if task.imports else None)
     start = blocks.scene(task.scene)
     _check_goal(task)

@@ -21,6 +21,7 @@ from leafwise.errors import ModelFileError
 _BRACKETED = re.compile(r"\[([^\]]*)\]")
 _PARSER_LINE = re.compile(r"^(Error|Warning):\s*(.*)$")
 _MISSING_MESH = re.compile(r"Mesh (\S+) could not be found")
+JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
 _XML_HINT = "a URDF is an XML file: <robot name=...> with <link> and <joint> elements"
 _ELEMENT_WORDS = ("collision", "visual", "inertial", "origin", "geometry", "limit", "axis", "mass", "inertia")
 
@@ -53,6 +54,15 @@ def elements(path: str) -> list[Element]:
         with open(path, "rb") as file:
             parser.ParseFile(file)
     except expat.ExpatError as err:
+        if err.code == expat.errors.codes[expat.errors.XML_ERROR_NO_ELEMENTS] and stack:
+            open_ = out[stack[-1]]
+            raise ModelFileError(
+                f"not a valid URDF: the file ends before <{open_.tag}> (line {open_.line}) is closed",
+                path,
+                open_.line,
+                open_.column,
+                hint=f"close it with </{open_.tag}>",
+            ) from err
         raise ModelFileError(
             f"not a valid URDF: {expat.ErrorString(err.code)}",
             path,
@@ -138,11 +148,9 @@ def _located(path: str, errors: list[str], failure: Exception | None) -> ModelFi
         line, column, width = _token_position(path, element, token) or (line, column, width)
     what = "the model"
     if element is not None:
-        what = (
-            f"<{element.tag}>"
-            if element is owner
-            else f"<{element.tag}> of {owner.tag} {owner.attributes['name']!r}"
-        )
+        what = f"<{element.tag}> of {owner.tag} {owner.attributes['name']!r}"
+        if element is owner:
+            what = f"<{element.tag}> {element.attributes['name']!r}"
     if errors and element is not None:
         head = f"the URDF parser dropped {what}: {detail}"
     else:
@@ -153,8 +161,17 @@ def _located(path: str, errors: list[str], failure: Exception | None) -> ModelFi
         line,
         column,
         width,
-        hint="pinocchio's URDF parser drops what it cannot read; numbers are finite decimals (no nan, inf)",
+        hint=_hint(element, token),
     )
+
+
+def _hint(element: Element | None, token: str | None) -> str:
+    """What the URDF parser expects of the element it dropped."""
+    if element is not None and element.tag == "joint":
+        return f"joint types are: {', '.join(JOINT_TYPES)}"
+    if element is not None and element.tag in ("collision", "visual") and not token:
+        return f"a <{element.tag}> holds a <geometry>: <box size>, <cylinder>, <sphere radius> or <mesh filename>"
+    return "pinocchio's URDF parser drops what it cannot read; numbers are finite decimals (no nan, inf)"
 
 
 def _named_element(tree: list[Element], errors: list[str]) -> tuple[Element | None, Element | None]:
@@ -199,8 +216,8 @@ def _token(errors: list[str]) -> str | None:
         if "for link" in message.lower() or "for joint" in message.lower():
             continue
         found = _BRACKETED.findall(message)
-        if found and found[0]:
-            return found[0]
+        if found and found[-1]:
+            return found[-1]  # `joint [hinge] has no known type [spinning]`: the last is the offending text
     return None
 
 

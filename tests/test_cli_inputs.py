@@ -4,6 +4,7 @@ a crash) leaves no plan file and no temporary recording behind."""
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import signal
@@ -174,3 +175,68 @@ def test_a_signal_while_planning_exits_cleanly_and_leaves_nothing(tmp_path, sig,
     assert proc.returncode == code, err
     assert err.strip() == line and "Traceback" not in err
     assert not [p for p in files(folder) if p.is_file()]  # no plan, no recording, no temporary file
+
+
+# A driver that sends the process its own signal at one moment of a run, then runs `plan`: while the CLI
+# imports the compiler, when the first model is loaded, when planning starts, when a file is committed.
+DRIVER = """
+import os, signal, sys
+moment, name, *argv = sys.argv[1:]
+def fire():
+    os.kill(os.getpid(), getattr(signal, name))
+def before(owner, attribute):
+    original = getattr(owner, attribute)
+    def fired(*args, **kwargs):
+        setattr(owner, attribute, original)
+        fire()
+        return original(*args, **kwargs)
+    setattr(owner, attribute, fired)
+if moment == "imports":
+    class Finder:
+        def find_spec(self, module, path=None, target=None):
+            if module == "leafwise.cli.commands":
+                sys.meta_path.remove(self)
+                fire()
+            return None
+    sys.meta_path.insert(0, Finder())
+elif moment == "loading":
+    from leafwise.runtime.model import scene
+    before(scene.Scene, "__init__")
+elif moment == "planning":
+    import leafwise.api
+    before(leafwise.api, "plan")
+elif moment == "writing":
+    from leafwise.runtime import atomic
+    before(atomic.PendingFile, "commit")
+from leafwise.cli.main import main
+sys.exit(main(argv))
+"""
+MOMENTS = ("imports", "loading", "planning", "writing")
+SIGNALS = {"SIGINT": (130, "plan: interrupted"), "SIGTERM": (143, "plan: terminated")}
+
+
+def test_a_signal_at_each_moment_of_a_run_exits_cleanly_and_leaves_nothing(tmp_path):
+    """SIGINT and SIGTERM while importing, loading models, planning and writing: the exit code, one line,
+    no temporary file and no partial plan (a plan written whole before the signal may stay)."""
+    runs = {}
+    for moment in MOMENTS:
+        for name in SIGNALS:
+            folder = tmp_path / f"{moment}-{name}"
+            folder.mkdir()
+            command = [sys.executable, "-c", DRIVER, moment, name, str(DOOR), "--quiet"]
+            command += ["--out", str(folder / "p.json"), "--rrd", str(folder / "r.rrd")]
+            runs[moment, name] = (
+                folder,
+                subprocess.Popen(
+                    command, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+                ),
+            )
+    for (moment, name), (folder, proc) in runs.items():
+        out, err = proc.communicate(timeout=120)
+        code, line = SIGNALS[name]
+        assert (proc.returncode, err.strip(), out) == (code, line, ""), (moment, name, err)
+        left = {p.name for p in files(folder) if p.is_file()}
+        assert not [n for n in left if n.endswith(".tmp")], (moment, name, left)
+        assert left <= {"p.json", "r.rrd"}, (moment, name, left)
+        if "p.json" in left:  # written whole before the signal: a plan that reads back
+            assert moment == "writing" and json.loads((folder / "p.json").read_text())["format"]

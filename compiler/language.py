@@ -9,6 +9,7 @@ from dataclasses import dataclass, replace
 
 from leafwise.runtime.search.problem import PlannerSettings
 
+MAX_STATEMENTS = 1000  # in one block; the examples' largest has 40
 MAX_LENGTH = 1e4  # [m] positions and lengths of a task or an affordance file: metres across, never kilometres
 LENGTH_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
 ANGLE_UNITS = {"rad": 1.0, "deg": math.pi / 180.0}

@@ -65,6 +65,7 @@ TASK_KINDS = {
     "statement_of_two_keywords": after("scene {\n", "    at at\n"),
     "not_utf8": sub(r"^scene \{", "scene \udcff{"),
     "unterminated_string": sub(r'\.yaml"\s*$', ".yaml"),
+    "block_of_1001_statements": after("scene {\n", "    ur5 free\n" * 1001),
 }
 
 FIRST_NUMBER = r"^([^#\n]*?\[\s*)(-?\d+(?:\.\d+)?)(?=[,\]])"  # the first in a list, outside comments

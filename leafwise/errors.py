@@ -82,13 +82,16 @@ class UserError(LeafwiseError):
                 return None
         all_lines = _lines(source, Path(self.span.path).suffix.lower() in (".yaml", ".yml")) or [""]
         if 1 <= self.span.line <= len(all_lines):
-            return all_lines[self.span.line - 1].expandtabs(1)
+            return all_lines[self.span.line - 1].expandtabs(1).translate(_CONTROLS)
         return None
 
     def __str__(self) -> str:
         return self.format()
 
 
+# a control character of the shown line (a NUL, an escape, a form feed) printed as one visible character,
+# so the terminal shows the line as written and the caret stays under its column
+_CONTROLS = {c: "\ufffd" for c in (*range(32), 127)}
 MAX_SOURCE_CHARS = 1_000_000  # of a source file read back to show a line
 SHOWN = 160  # characters shown around the caret of a source line longer than LONG
 LONG = 200

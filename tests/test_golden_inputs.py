@@ -65,6 +65,7 @@ TASK_KINDS = {
     "statement_of_two_keywords": after("scene {\n", "    at at\n"),
     "not_utf8": sub(r"^scene \{", "scene \udcff{"),
     "unterminated_string": sub(r'\.yaml"\s*$', ".yaml"),
+    "nul_in_an_import_path": sub(r'\.yaml"', '.ya\x00ml"'),
     "block_of_1001_statements": after("scene {\n", "    ur5 free\n" * 1001),
 }
 
@@ -84,6 +85,7 @@ AFFORDANCE_KINDS = {
     "name_given_a_list": sub(r"^name: (.*)$", r"name: [\1]"),
     "empty_file": lambda text: "",
     "not_utf8": sub(r"^# ", "# \udcff"),
+    "nul_in_the_urdf_path": sub(r"^urdf: (.*)$", r'urdf: "\1\\0"'),
     "unknown_frame": sub(r"frame: (\w+)", r"frame: \1_typo"),
     "unknown_link": sub(r"link: (\w+)", r"link: \1_typo"),
     "short_pose": sub(r"pose: \[[^\]]*\]", "pose: [0, 0, 0]"),

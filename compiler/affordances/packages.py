@@ -32,6 +32,8 @@ def package_dirs() -> list[str]:
 
 def resolve_path(text: str, base_dir: Path) -> Path:
     """The absolute path of the file `text` names: a `package://` URI or a path relative to `base_dir`."""
+    if "\x00" in text:  # a YAML "\0" escape: the OS refuses such a path outright
+        raise UnresolvedPath(f"the path {text!r} holds a NUL character", "retype the path")
     if text.startswith(PACKAGE_SCHEME):
         return _resolve_package(text)
     path = Path(text).expanduser()

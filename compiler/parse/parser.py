@@ -175,6 +175,10 @@ class _ToSyntax(Values):
                 raise self._error(
                     "empty import path", self._span(token), 'write e.g. import "affordances/ur5.yaml"'
                 )
+            if "\x00" in _unquote(token):  # no file has one: the OS refuses the path outright
+                raise self._error(
+                    "an import path cannot hold a NUL character", self._span(token), "retype the path"
+                )
         return [st.Import(_unquote(token), self._span(token)) for token in children]
 
     def __default__(self, data, children, meta):

@@ -127,49 +127,48 @@ def load_checked(path: str, build: Callable[[], tuple], collision: int | None = 
 def _located(path: str, errors: list[str], failure: Exception | None) -> ModelFileError:
     """The error of a URDF whose parse failed: at the element its messages name, said by the innermost."""
     if os.path.getsize(path) == 0:
-        raise ModelFileError("an empty file, not a URDF", path, 1, 1, hint=_XML_HINT)
+        return ModelFileError("an empty file, not a URDF", path, 1, 1, hint=_XML_HINT)
     tree = elements(path)  # a file that is not XML raises here, at expat's position
-    mesh = _MISSING_MESH.search(str(failure or ""))
-    if mesh:
-        found = [e for e in tree if e.tag == "mesh" and e.attributes.get("filename") == mesh.group(1)]
-        if found:
-            return ModelFileError(
-                f"mesh file {mesh.group(1)!r} not found",
-                path,
-                found[0].line,
-                found[0].column,
-                hint="a mesh's filename is package://<package>/<path> or a path relative to the URDF's folder",
-            )
+    missing = _missing_mesh(path, tree, failure)
+    if missing is not None:
+        return missing
     element, owner = _named_element(tree, errors)
-    detail = errors[0][0].lower() + errors[0][1:] if errors else str(failure)
-    line, column, width = (element.line, element.column, None) if element else (1, 1, None)
+    if element is None or not errors:
+        return ModelFileError(
+            f"not a valid URDF: {errors[0] if errors else failure}", path, 1, 1, hint=_XML_HINT
+        )
     token = _token(errors)
-    if element is not None and token:
+    line, column, width = element.line, element.column, None
+    if token:
         line, column, width = _token_position(path, element, token) or (line, column, width)
-    what = "the model"
-    if element is not None:
-        what = f"<{element.tag}> of {owner.tag} {owner.attributes['name']!r}"
-        if element is owner:
-            what = f"<{element.tag}> {element.attributes['name']!r}"
-    if errors and element is not None:
-        head = f"the URDF parser dropped {what}: {detail}"
-    else:
-        head = f"not a valid URDF: {detail}"
+    what = f"<{element.tag}> of {owner.tag} {owner.attributes['name']!r}"
+    if element is owner:
+        what = f"<{element.tag}> {element.attributes['name']!r}"
+    detail = errors[0][0].lower() + errors[0][1:]
+    hint = _hint(element, token, errors[0])
+    return ModelFileError(f"the URDF parser dropped {what}: {detail}", path, line, column, width, hint)
+
+
+def _missing_mesh(path: str, tree: list[Element], failure: Exception | None) -> ModelFileError | None:
+    """pinocchio's "Mesh <file> could not be found", at the <mesh> that names the file."""
+    mesh = _MISSING_MESH.search(str(failure or ""))
+    found = [e for e in tree if mesh and e.tag == "mesh" and e.attributes.get("filename") == mesh.group(1)]
+    if not found:
+        return None
     return ModelFileError(
-        head,
+        f"mesh file {mesh.group(1)!r} not found",
         path,
-        line,
-        column,
-        width,
-        hint=_hint(element, token),
+        found[0].line,
+        found[0].column,
+        hint="a mesh's filename is package://<package>/<path> or a path relative to the URDF's folder",
     )
 
 
-def _hint(element: Element | None, token: str | None) -> str:
+def _hint(element: Element, token: str | None, message: str) -> str:
     """What the URDF parser expects of the element it dropped."""
-    if element is not None and element.tag == "joint":
+    if element.tag == "joint" and "type" in message:
         return f"joint types are: {', '.join(JOINT_TYPES)}"
-    if element is not None and element.tag in ("collision", "visual") and not token:
+    if element.tag in ("collision", "visual") and not token:
         return f"a <{element.tag}> holds a <geometry>: <box size>, <cylinder>, <sphere radius> or <mesh filename>"
     return "pinocchio's URDF parser drops what it cannot read; numbers are finite decimals (no nan, inf)"
 

@@ -9,13 +9,14 @@ LeafwiseError                  what leafwise raises on purpose
 │   └── PlanFileError          a file that is not a readable plan (`plan verify`)
 └── RuntimeFault               the runtime was handed what it cannot work with; carries its evidence
     ├── ModelError             a model, a frame, a joint or a polygon the runtime cannot use
+    │   └── ModelFileError     a model file (URDF) that does not load whole: the file, line, column
     ├── GraphError             a constraint graph that breaks its own rules
-    ├── SettingsError          a planner or solver setting out of its range
-    └── ProjectionError        the projector's linear algebra broke down (the constraints named)
+    └── SettingsError          a planner or solver setting out of its range
 ```
 
 Planning that fails is not an error (the planner returns an unsolved result); a projection that does not
-converge is not one either: `ConstraintSet.failure` says why (`ProjectionFailure`).
+converge is not one either, nor is one whose linear algebra breaks down (a NaN or infinity in a Jacobian):
+`ConstraintSet.failure` says why (`ProjectionFailure`).
 """
 
 from __future__ import annotations
@@ -81,13 +82,16 @@ class UserError(LeafwiseError):
                 return None
         all_lines = _lines(source, Path(self.span.path).suffix.lower() in (".yaml", ".yml")) or [""]
         if 1 <= self.span.line <= len(all_lines):
-            return all_lines[self.span.line - 1].expandtabs(1)
+            return all_lines[self.span.line - 1].expandtabs(1).translate(_CONTROLS)
         return None
 
     def __str__(self) -> str:
         return self.format()
 
 
+# a control character of the shown line (a NUL, an escape, a form feed) printed as one visible character,
+# so the terminal shows the line as written and the caret stays under its column
+_CONTROLS = {c: "\ufffd" for c in (*range(32), 127)}
 MAX_SOURCE_CHARS = 1_000_000  # of a source file read back to show a line
 SHOWN = 160  # characters shown around the caret of a source line longer than LONG
 LONG = 200
@@ -134,6 +138,33 @@ class ModelError(RuntimeFault, ValueError):
     locked, a degenerate support polygon)."""
 
 
+class ModelFileError(ModelError):
+    """A model file that does not load whole (missing, not XML, an element its parser dropped): the
+    evidence is the file, the element's 1-based line and column (None: the file as a whole), the offending
+    text's width and a hint; the compiler shows it as a located error."""
+
+    def __init__(
+        self,
+        message: str,
+        path: str,
+        line: int | None,
+        column: int | None,
+        width: int | None = None,
+        hint: str | None = None,
+    ):
+        where = f"{path}:{line}:{column}: " if line is not None else ""
+        super().__init__(where + message)
+        self.message, self.path, self.line, self.column = message, path, line, column
+        self.width, self.hint = width, hint
+
+    def span(self) -> Span | None:
+        """The element's span (None when the error is about the file as a whole)."""
+        if self.line is None:
+            return None
+        end = self.column + self.width if self.width else None
+        return Span(self.path, self.line, self.column, self.line if end else None, end)
+
+
 class UnknownName(ModelError, KeyError):
     """A frame or joint name the composite model does not have (pinocchio would answer `nframes`)."""
 
@@ -153,17 +184,10 @@ class SettingsError(RuntimeFault, ValueError):
     """A planner or solver setting out of its range (the CLI and the compiler check the user's first)."""
 
 
-class ProjectionError(RuntimeFault, ArithmeticError):
-    """The projector's damped normal equations cannot be factored (a NaN or infinity in a Jacobian)."""
-
-    def __init__(self, message: str, constraints: tuple[str, ...] = ()):
-        super().__init__(message + (f" (constraints: {', '.join(constraints)})" if constraints else ""))
-        self.constraints = constraints
-
-
 @dataclass(frozen=True)
 class ProjectionFailure:
-    """Why a projection gave up: `reason` (stalled, diverged, iterations, bounds: an explicit output
+    """Why a projection gave up: `reason` (stalled, diverged, iterations, singular: a NaN or infinity in
+    the error or the Jacobian, normal equations that cannot be factored, bounds: an explicit output
     outside its joint's bounds, leaf: a leaf value off its constraint), the worst constraint and its
     residual (infinity norm of its rows)."""
 

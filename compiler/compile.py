@@ -54,11 +54,13 @@ def compile_task(path: str, visuals: bool = True) -> CompiledTask:
     start_state = graph.by_name[rest_state_name(spec, resolved.start_rests)]
     goal_state = graph.by_name[rest_state_name(spec, resolved.goal_rests)]
     goal = Goal(goal_state, configured.goal_template, configured.goal_free)
-    problem = Problem(scene, graph, q_start, start_state, goal, np.ones(scene.model.nq))
+    settings = planner_settings(task.settings)
+    weights = np.ones(scene.model.nq)
+    problem = Problem(scene, graph, q_start, start_state, goal, weights, settings.max_acceleration)
     _check_free(problem, q_start, start_state, SCENE, task.section(SCENE))
     moved = _moved_geometries(configured)
     _check_free(problem, configured.goal_template, goal_state, GOAL, task.section(GOAL), moved)
-    return CompiledTask(task, resolved, graph, problem, planner_settings(task.settings))
+    return CompiledTask(task, resolved, graph, problem, settings)
 
 
 def _check_free(problem: Problem, q: np.ndarray, state, where: str, span, moved=frozenset()) -> None:

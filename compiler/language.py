@@ -62,6 +62,14 @@ SETTINGS = {
         PlannerSetting("iterations", "max_iterations", None, True, "iterations 5000", "stops the search"),
         PlannerSetting("step", "step", None, True, "step 0.3", "is the longest extension inside a leaf"),
         PlannerSetting("adaptive", "adaptive", None, False, "adaptive 1", "learns the probabilities"),
+        PlannerSetting(
+            "max_acceleration",
+            "max_acceleration",
+            None,
+            True,
+            "max_acceleration 1.5",
+            "limits every joint [/s²]",
+        ),
     )
 }
 

@@ -51,7 +51,7 @@ def plan(
 
 
 def plan_file(compiled: CompiledTask, result: PlanResult, seed: int | None = None) -> dict:
-    """The `leafwise.plan/2` content of `result`, planned on `compiled` (seed: the one it was planned with,
+    """The `leafwise.plan/3` content of `result`, planned on `compiled` (seed: the one it was planned with,
     default the spec's)."""
     seed = compiled.settings.seed if seed is None else seed
     return plan_to_json(compiled.problem, result, compiled.resolved.path, compiled.resolved.text, seed)

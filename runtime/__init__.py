@@ -4,7 +4,7 @@
 - `constraints/`: one constraint kind per module behind `Constraint`, explicit forms and the projector;
 - `graph.py`: the constraint graph the compiler emits (states, edges, transitions);
 - `search/`: the `Planner` protocol, the constrained RRT and its parts, the problem it is given;
-- `plan/`: the plan file format `leafwise.plan/2`: its contract, writer, reader and verifier;
+- `plan/`: the plan file format `leafwise.plan/3`: its contract, writer, reader and verifier;
 - `recording/`: the Rerun recorder (the only package importing rerun, lazily);
 - `atomic.py`: the one atomic file write.
 """

@@ -65,13 +65,13 @@ def only(data: dict, *indices: int) -> dict:
 
 # ---- the file ----------------------------------------------------------------------------------------------
 def test_plan_has_the_design_keys(data):
-    assert data["format"] == "leafwise.plan/2"
+    assert data["format"] == "leafwise.plan/3"
     assert list(data)[:6] == ["format", "task", "task_sha256", "seed", "solved", "stats"]
     assert {"planning_time_s", "iterations", "nodes", "leaves", "e_distri", "e_foliation"} <= set(
         data["stats"]
     )
     assert [m["name"] for m in data["scene"]["models"]] == ["ur5", "box", "table"]
-    assert data["joints"][-1] == {"name": "box/root_joint", "nq": 7}
+    assert data["joints"][-1] == {"name": "box/root_joint", "nq": 7, "nv": 6, "model": "box"}
     seg = data["segments"][0]
     assert list(seg) == [
         "edge",
@@ -82,6 +82,8 @@ def test_plan_has_the_design_keys(data):
         "allowed_contacts",
         "rests",
         "configurations",
+        "times",
+        "velocities",
     ]
 
 

@@ -252,6 +252,30 @@ def _format(value):
     return edit
 
 
+def _faster(d):  # the same motion in 60 % of the time: beyond the velocity or acceleration limits
+    for seg in d["segments"]:
+        seg["times"] = [0.6 * t for t in seg["times"]]
+
+
+def _time_back(d):
+    i = next(i for i, s in enumerate(d["segments"]) if len(s["times"]) >= 3)
+    d["segments"][i]["times"][1] = d["segments"][i]["times"][0] - 0.1
+
+
+def _late_start(d):  # a gap between two segments' times
+    for seg in d["segments"][1:]:
+        seg["times"] = [t + 1.0 for t in seg["times"]]
+
+
+def _claims_fast(d):  # a velocity beyond the shoulder's 3.15 rad/s claimed mid-segment
+    i = next(i for i, s in enumerate(d["segments"]) if len(s["times"]) >= 3)
+    d["segments"][i]["velocities"][1][0] = 4.0
+
+
+def _no_times(d):
+    del d["segments"][0]["times"]
+
+
 def _solved_without_segments(d):
     d["segments"] = []
 
@@ -335,6 +359,11 @@ BOX_CORPUS = {
     "unsolved with segments": (_unsolved_with_segments, {"format"}),
     "a NaN in the stats": (_stats_nan, {"finite"}),
     "configurations one coordinate short": (_wrong_width, {"format"}),
+    "the motion made faster": (_faster, {"timing"}),
+    "time running backwards": (_time_back, {"timing"}),
+    "a gap in time between segments": (_late_start, {"timing"}),
+    "a velocity claimed beyond its limit": (_claims_fast, {"timing"}),
+    "a segment without times": (_no_times, {"timing"}),
 }
 
 
@@ -388,3 +417,12 @@ def test_the_mid_air_message_names_the_object_the_segment_and_where(box):
     support = [p for p in verify_plan(bad, problem).problems if p.startswith("support")]
     assert support and "'box' is neither held nor resting on a support" in support[0]
     assert "segment" in support[0] and "outside the polygon" in support[0]
+
+
+def test_a_version_2_plan_verifies_without_its_timing(box):
+    problem, data = box
+    old = copy.deepcopy(data)
+    old["format"] = "leafwise.plan/2"
+    for seg in old["segments"]:
+        del seg["times"], seg["velocities"]
+    assert verify_plan(old, problem).ok

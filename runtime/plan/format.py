@@ -1,4 +1,4 @@
-"""The contract of the plan file `leafwise.plan/2`: its name and version, the constants a plan keeps and
+"""The contract of the plan file `leafwise.plan/3`: its name and version, the constants a plan keeps and
 `plan verify` checks (the writer, the planner's steering and collision checks, the verifier and bench read
 them here), the keys and their types, and the format check a reader makes.
 
@@ -7,7 +7,12 @@ its edge lets touch (fingers on the held object, an object on its table); `rests
 along it and their supports; a joint the task locks has `locked` (its coordinates, kept all along).
 Version 2 adds `task_file` (the task's absolute path, which `plan verify` compiles to check the plan
 against), `start` (the task's start configuration) and `goal` (its state, configuration template and the
-coordinates left free). Version 1 files are refused with a message saying to plan again.
+coordinates left free). Version 3 adds the timing (runtime/timing.py): each segment's `times` (k,) [s]
+from the plan's start and tangent `velocities` (k, nv) [rad/s or m/s, pinocchio's local convention for
+free-flyer and planar joints], the plan stopping at every segment boundary; each joint's `nv` and `model`
+(the model it belongs to, for `plan export`'s per-robot trajectories); the stat `execution_time_s`.
+Version 2 files are read and verified without timing checks; version 1 files are refused with a message
+saying to plan again.
 """
 
 from __future__ import annotations
@@ -17,8 +22,9 @@ from typing import TypedDict
 from leafwise.errors import PlanFileError
 
 NAME = "leafwise.plan"
-VERSION = 2
+VERSION = 3
 FORMAT = f"{NAME}/{VERSION}"
+READ_FORMATS = (FORMAT, "leafwise.plan/2")  # what the reader and `plan verify` take (/2: no timing)
 OLD_FORMATS = ("leafwise.plan/1",)
 HINT = "give a plan file written by `plan SPEC`"
 
@@ -39,6 +45,8 @@ STILL_TOL = 1e-6  # [rad or m] motion of an object nobody holds (tangent space: 
 GRASP_TOL = 1e-3  # on log6 of the gripper-handle error, per unmasked row [m or rad]
 LOCKED_TOL = 1e-6  # [rad or m] a locked joint's drift from its start value
 REST_TOL = 1e-4  # [m or rad] a resting object's height above its support, tilt, distance outside the polygon
+TIME_TOL = 1e-9  # [s] between the last time of a segment and the first of the next; on the first time's 0
+RATE_TOL = 1e-6  # relative: a finite-difference velocity or acceleration beyond its limit (timing.py)
 
 # -- the keys ------------------------------------------------------------------------------------------------
 STATS_FIRST = ("planning_time_s", "iterations", "nodes", "leaves", "e_distri", "e_foliation")
@@ -53,6 +61,8 @@ class SceneKeys(TypedDict):
 class JointKeys(TypedDict, total=False):
     name: str
     nq: int
+    nv: int  # its velocity coordinates (version 3)
+    model: str | None  # the model it belongs to (version 3)
     locked: list[float]  # a joint the task locks: its coordinates, kept all along
 
 
@@ -83,8 +93,10 @@ EdgeKeys = TypedDict(
 )
 
 
-class SegmentKeys(EdgeKeys):
+class SegmentKeys(EdgeKeys, total=False):
     configurations: list[list[float]]  # (k, nq)
+    times: list[float]  # (k,) [s] from the plan's start (version 3)
+    velocities: list[list[float]]  # (k, nv) [rad/s or m/s] (version 3)
 
 
 class PlanKeys(TypedDict):
@@ -103,7 +115,8 @@ class PlanKeys(TypedDict):
 
 
 def check_format(data, where: str) -> None:
-    """PlanFileError unless `data` is a `leafwise.plan/2` plan (an older version says to plan again)."""
+    """PlanFileError unless `data` is a `leafwise.plan/3` or `/2` plan (an older version says to plan
+    again)."""
     found = data.get("format") if isinstance(data, dict) else type(data).__name__
     if found in OLD_FORMATS:
         raise PlanFileError(
@@ -112,5 +125,5 @@ def check_format(data, where: str) -> None:
             None,
             "plan the task again: `plan SPEC.task` writes the current format",
         )
-    if found != FORMAT:
+    if found not in READ_FORMATS:
         raise PlanFileError(f"{where}: format is {found!r}, expected {FORMAT!r}", None, HINT)

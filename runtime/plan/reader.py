@@ -1,4 +1,4 @@
-"""Reading a plan: the JSON of a `leafwise.plan/2` file, its format checked (format.py)."""
+"""Reading a plan: the JSON of a `leafwise.plan/3` file, its format checked (format.py)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from .format import HINT, PlanKeys, check_format
 
 
 def read_plan(path) -> PlanKeys:
-    """The plan at `path`; PlanFileError when it is not JSON or not `leafwise.plan/2`."""
+    """The plan at `path`; PlanFileError when it is not JSON or neither `leafwise.plan/3` nor `/2`."""
     try:
         data = json.loads(Path(path).read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as err:

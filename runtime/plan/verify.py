@@ -1,6 +1,7 @@
-"""Check a `leafwise.plan/2` plan against the task it claims to solve (`problem`, compiled from the task):
+"""Check a `leafwise.plan/3` plan against the task it claims to solve (`problem`, compiled from the task):
 the task's scene, start and goal, the task's graph and its constraints, collisions beyond the graph's
-allowed contacts, objects resting on their supports, limits, continuity, finite numbers.
+allowed contacts, objects resting on their supports, limits, continuity, finite numbers, and (version 3)
+the timing within the robots' velocity and acceleration limits (verify_timing.py).
 
 Nothing the file says about itself is trusted: a segment's grasps, allowed contacts and rests are compared
 with what the task's graph says of its edge, and the checks use the graph's."""
@@ -15,12 +16,13 @@ from leafwise.errors import PlanFileError
 from ..constraints.base import Kinematics
 from ..model.coordinates import object_joints
 from ..search.problem import Problem
-from .format import STILL_TOL, check_format
+from .format import FORMAT, STILL_TOL, check_format
 from .verify_contacts import ContactChecks
 from .verify_coordinates import CoordinateChecks, finite
 from .verify_report import Problems, VerifyReport
 from .verify_rest import Supports
 from .verify_task import TaskChecks, non_finite
+from .verify_timing import TimingChecks
 
 
 class _Verifier:
@@ -38,8 +40,9 @@ class _Verifier:
         self.contacts = ContactChecks(problem.scene, self.kin, problems, self.checked)
 
     # -- the plan ------------------------------------------------------------------------------------------
-    def segments(self, segments: list) -> None:
+    def segments(self, segments: list, timed: bool) -> None:
         previous = None
+        timing = TimingChecks(self.problem, self.problems) if timed else None
         self.task.chain(segments)
         for i, seg in enumerate(segments):
             try:
@@ -54,6 +57,8 @@ class _Verifier:
                 self.task.start(qs[0])
             if previous is not None:
                 self.coordinates.join(i, previous, qs[0])
+            if timing is not None:
+                timing.segment(i, seg, qs)
             edge = self.task.edge(i, seg)
             if edge is not None:
                 self.segment(i, edge, qs)
@@ -146,5 +151,5 @@ def verify_plan(data: dict, problem: Problem) -> VerifyReport:
         problems.add("format", "the plan says solved but has no segments")
     if segments and not data.get("solved"):
         problems.add("format", "the plan says unsolved but has segments")
-    verifier.segments(segments)
+    verifier.segments(segments, timed=data.get("format") == FORMAT)  # /2 plans have no timing
     return problems.report(verifier.checked)

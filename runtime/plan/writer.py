@@ -48,11 +48,14 @@ def _rests(model, edge) -> list[RestKeys]:
 
 
 def _joints(scene, graph, q_start) -> list[JointKeys]:
-    """[{name, nq}] in configuration order; a joint the task locks also has `locked`: its coordinates."""
+    """[{name, nq, nv, model}] in configuration order; a joint the task locks also has `locked`: its
+    coordinates."""
     locked = {where.start for where in graph.locked_coordinates()}
     out = []
     for name, iq, nq, _ in scene.joints():
-        entry = {"name": name, "nq": int(nq)}
+        nv = scene.model.joints[scene.model.getJointId(name)].nv
+        model = next((s.name for s in scene.specs if s.prefix and name.startswith(s.prefix)), None)
+        entry = {"name": name, "nq": int(nq), "nv": int(nv), "model": model}
         if iq in locked:
             entry["locked"] = [float(v) for v in q_start[iq : iq + nq]]
         out.append(entry)
@@ -76,6 +79,9 @@ def edge_keys(model, edge) -> EdgeKeys:
 def _segment(model, segment) -> SegmentKeys:
     out = edge_keys(model, segment.edge)
     out["configurations"] = [[float(v) for v in q] for q in segment.configurations]  # (k, nq)
+    if segment.times is not None:
+        out["times"] = [float(t) for t in segment.times]  # (k,) [s]
+        out["velocities"] = [[float(v) for v in dq] for dq in segment.velocities]  # (k, nv)
     return out
 
 

@@ -70,14 +70,19 @@ class World:
 
     # -- the solution --------------------------------------------------------------------------------------
     def log_plan(self, rec, segments) -> None:
-        """The solution on `plan_time`: one step per configuration, the world posed, the gripper traced."""
+        """The solution on `plan_time`: one step per configuration at its time [s] of robot time (a step
+        number when the plan is not timed), the world posed, the gripper traced."""
         rr = self.rr
-        steps, starts = [], []
+        steps, starts, stamps = [], [], []
         for seg in segments:
             starts.append(len(steps))
-            steps += list(seg.configurations[1:] if steps else seg.configurations)
+            first = 1 if steps else 0
+            steps += list(seg.configurations[first:])
+            stamps += list(seg.times[first:]) if seg.times is not None else []
         poses = [self.placements(q) for q in steps]  # (k, ngeoms)
-        times = [rr.TimeColumn("plan_time", sequence=range(len(steps)))]
+        timed = len(stamps) == len(steps)
+        at = {"duration": stamps} if timed else {"sequence": range(len(steps))}
+        times = [rr.TimeColumn("plan_time", **at)]
         for g_index, (path, g) in enumerate(self.geometries):
             if g.parentJoint == 0:
                 continue
@@ -93,9 +98,9 @@ class World:
             )
         trace = np.array([self.ee_position(q) for q in steps])  # (k, 3)
         rr.send_columns("plan/gripper", times, rr.Points3D.columns(positions=trace), recording=rec)
-        self._log_trace(rec, segments, starts, trace)
+        self._log_trace(rec, segments, starts, trace, stamps if timed else None)
 
-    def _log_trace(self, rec, segments, starts: list[int], trace: np.ndarray) -> None:
+    def _log_trace(self, rec, segments, starts: list[int], trace: np.ndarray, stamps) -> None:
         """The gripper's path, a strip per segment coloured by its main state; segment names on `plan/log`."""
         rr = self.rr
         ends = starts[1:] + [len(trace)]
@@ -105,7 +110,7 @@ class World:
         rec.log("plan/gripper", rr.Points3D.from_fields(radii=[0.012], colors=[(20, 20, 20)]), static=True)
         rec.reset_time()  # the segment names belong to plan_time only
         for seg, step in zip(segments, starts, strict=True):
-            rec.set_time("plan_time", sequence=step)
+            rec.set_time("plan_time", **({"duration": stamps[step]} if stamps else {"sequence": step}))
             rec.log(
                 "plan/log", rr.TextLog(f"{seg.edge.name}  ({seg.edge.source.name} → {seg.edge.target.name})")
             )

@@ -8,6 +8,7 @@ import numpy as np
 
 from ..graph import ConstraintGraph, State
 from ..model.scene import Scene
+from ..timing import DEFAULT_ACCELERATION
 
 
 @dataclass(frozen=True)
@@ -19,7 +20,8 @@ class PlannerSettings:
     inside a leaf (along a loop edge); `goal_samples`: goal configurations drawn at first when the goal
     leaves the robot free; `shortcut_iterations`: random shortcuts tried on each run of the solution inside
     one leaf; `adaptive`: learn the transition probabilities from what extensions achieve (adaptive.py)
-    instead of keeping the graph's."""
+    instead of keeping the graph's; `max_acceleration` [rad/s² or m/s²]: every robot joint's acceleration
+    limit, which the compiler writes into the Problem (the timing and `plan verify` read it there)."""
 
     seed: int = 0
     time_limit: float = 60.0  # [s]
@@ -28,6 +30,7 @@ class PlannerSettings:
     goal_samples: int = 4  # goal configurations drawn when the robot is left free at the goal
     shortcut_iterations: int = 60
     adaptive: bool = False  # learn transition probabilities from what extensions achieve (see adaptive.py)
+    max_acceleration: float = DEFAULT_ACCELERATION  # [rad/s² or m/s²] every robot joint's (timing.py)
 
 
 @dataclass(frozen=True)
@@ -52,7 +55,8 @@ class Problem:
 
     `scene`: the composite model; `graph`: the constraint graph compiled for it; `q_start` (nq,): the start
     configuration, in `start_state`; `goal`: the goal configurations; `weights` (nq,): per configuration
-    coordinate, its scale in the trees' nearest-neighbour distance."""
+    coordinate, its scale in the trees' nearest-neighbour distance; `max_acceleration` [rad/s² or m/s²]:
+    every robot joint's acceleration limit (the velocity limits are the URDFs': timing.py)."""
 
     scene: Scene
     graph: ConstraintGraph
@@ -60,3 +64,4 @@ class Problem:
     start_state: State
     goal: Goal
     weights: np.ndarray  # (nq,) distance weights per configuration coordinate
+    max_acceleration: float = DEFAULT_ACCELERATION  # [rad/s² or m/s²]

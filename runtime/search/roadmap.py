@@ -13,10 +13,13 @@ START, GOAL = 0, 1  # the trees' indices: grown from the start, grown from the g
 
 @dataclass(frozen=True)
 class Segment:
-    """A motion along one edge: `configurations` (k, nq) from its start to its end."""
+    """A motion along one edge: `configurations` (k, nq) from its start to its end; once timed (timing.py),
+    `times` (k,) [s] from the plan's start and tangent `velocities` (k, nv)."""
 
     edge: Edge
     configurations: np.ndarray
+    times: np.ndarray | None = None
+    velocities: np.ndarray | None = None
 
 
 @dataclass(frozen=True)

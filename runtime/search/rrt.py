@@ -89,11 +89,13 @@ class ConstrainedRRT:
             found = self._one_step(iteration) or self.goal_roots.more(iteration)
             self.observer.on_iteration(iteration, self.trees)
         planning_time = time.perf_counter() - t0
-        segments = []
+        segments, found_stats = [], {}
         if found:
-            graph, iterations = self.problem.graph, self.settings.shortcut_iterations
-            segments = solution(self.trees, graph, found, self.steer, self.rng, iterations)
+            segments, found_stats = solution(
+                self.trees, self.problem, found, self.steer, self.rng, self.settings
+            )
         stats = exploration_stats(self.trees)
+        stats.update(found_stats)
         stats.update(self.policy.stats())
         stats.update(
             self.counters,

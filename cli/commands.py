@@ -1,5 +1,5 @@
-"""The subcommands of `plan` that plan, compile or verify one task: run (the default), check, graph, verify;
-each calls the compiler and the runtime and prints what they found."""
+"""The subcommands of `plan` that plan, compile or verify one task: run (the default), check, graph, verify,
+export; each calls the compiler and the runtime and prints what they found."""
 
 from __future__ import annotations
 
@@ -16,6 +16,7 @@ from .usage import (
     EXIT_UNSOLVED,
     distinct_outputs,
     input_file,
+    output_folder,
     output_path,
     positive_seconds,
     spec_path,
@@ -168,3 +169,23 @@ def verify(args) -> int:
     for p in report.problems:
         print(f"  {p}", file=sys.stderr)
     return EXIT_UNSOLVED
+
+
+def export(args) -> int:
+    from leafwise.runtime.plan.export import export as write_trajectories
+    from leafwise.runtime.plan.reader import read_plan
+
+    path = input_file(args.plan, "a plan file", "give a plan file written by `plan SPEC`")
+    stem = path.name.removesuffix(".json").removesuffix(".plan")
+    out = Path(args.out) if args.out else path.parent
+    if out.suffix == f".{args.format}":
+        out = output_path("--out", out, path, f"{stem}.{args.format}")
+    else:
+        out = output_folder("--out", out, "trajectories/")
+    data = read_plan(path)
+    if not data.get("solved"):
+        print(f"{args.plan}: the plan is unsolved: it holds no trajectory to export", file=sys.stderr)
+        return EXIT_UNSOLVED
+    for written in write_trajectories(data, args.plan, args.format, out, stem):
+        _say(args, f"trajectory: {written}")
+    return EXIT_SOLVED

@@ -16,7 +16,7 @@ from leafwise.errors import LeafwiseError, UsageError, UserError
 from . import sweep
 from .usage import EXIT_USAGE, Terminated, interrupted_exit
 
-SUBCOMMANDS = ("run", "check", "graph", "verify", "sweep")
+SUBCOMMANDS = ("run", "check", "graph", "verify", "export", "sweep")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -66,6 +66,13 @@ def _parser() -> _Parser:
     verify.add_argument("plan")
     verify.add_argument("--task", help="the .task file (default: the one the plan names)")
     verify.add_argument("--quiet", action="store_true")
+    export = sub.add_parser("export", help="write a plan's trajectories, one per robot, for a controller")
+    export.add_argument("plan")
+    export.add_argument("--format", choices=("csv", "jsonl"), default="csv", help="default: csv")
+    export.add_argument(
+        "--out", help="a folder (one file per robot) or a .csv/.jsonl file (default: the plan's)"
+    )
+    export.add_argument("--quiet", action="store_true")
     sweep.add_parser(sub)
     return p
 
@@ -79,7 +86,7 @@ def _args(argv: list[str]) -> argparse.Namespace:
             "nothing to do",
             None,
             "usage: plan SPEC.task [--seed N] [--out PLAN] "
-            "[--rrd REC] [--time-limit S] [--quiet]; or plan check|graph|verify|sweep ...",
+            "[--rrd REC] [--time-limit S] [--quiet]; or plan check|graph|verify|export|sweep ...",
         )
     return args
 

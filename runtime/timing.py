@@ -156,7 +156,7 @@ def time_segment(model: pin.Model, qs: np.ndarray, lim: Limits) -> tuple[np.ndar
     times, velocities = t[idx], (dxds * sd[:, None])[idx]
     v, a = excess(model, qs, times, lim)
     slow = max(1.0, v, np.sqrt(a)) * (1.0 + 1e-9)  # time ×c: velocities /c, accelerations /c²
-    return times * slow, velocities / slow
+    return times * slow, velocities / slow + 0.0  # + 0.0: no -0.0 at rest
 
 
 def time_plan(model: pin.Model, segments: list, lim: Limits) -> list:

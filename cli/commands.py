@@ -3,6 +3,7 @@ export; each calls the compiler and the runtime and prints what they found."""
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
@@ -47,6 +48,12 @@ def run(args) -> int:
         raise UsageError(
             f"--seed must be 0 or more, not {args.seed}", None, "seeds are 0 or more, e.g. --seed 1"
         )
+    if args.optimize is not None and not (math.isfinite(args.optimize) and args.optimize >= 0):
+        raise UsageError(
+            f"--optimize must be 0 or more seconds, not {args.optimize:g}",
+            None,
+            "e.g. --optimize 1, or 0: off",
+        )
     out = output_path("--out", args.out or _default_out(spec), spec, f"{spec.stem}.plan.json")
     rrd = None
     if not args.no_rrd:
@@ -59,6 +66,7 @@ def run(args) -> int:
         time_limit=args.time_limit,
         max_iterations=args.iterations,
         adaptive=True if args.adaptive else None,
+        optimize=args.optimize,
     )
     recorder = None
     if rrd is not None:
@@ -94,6 +102,14 @@ def _report(result, out: Path, rrd: Path | None) -> str:
             f"  {len(result.segments)} segments, "
             f"{sum(len(seg.configurations) for seg in result.segments)} configurations"
         )
+    if result.solved and "optimize" in s:
+        o = s["optimize"]
+        lines.append(
+            f"  optimised in {s['optimize_time_s']:.2f} s: grasps {o['grasps_before']} -> {o['grasps_after']}, "
+            f"releases {o['releases_before']} -> {o['releases_after']}"
+        )
+    if result.solved:
+        lines.append(f"  execution {s['execution_time_s']:.1f} s (TOPP-RA, stopping at every segment's end)")
     lines.append(f"plan: {out}")
     if rrd is not None:
         lines.append(f"recording: {rrd}")

@@ -56,6 +56,12 @@ def _parser() -> _Parser:
     run.add_argument("--time-limit", type=float, metavar="SECONDS", help="planning time limit")
     run.add_argument("--iterations", type=int, help="iteration limit")
     run.add_argument("--adaptive", action="store_true", help="learn transition probabilities while searching")
+    run.add_argument(
+        "--optimize",
+        type=float,
+        metavar="SECONDS",
+        help="cap on shortening the plan (default: 2x the planning time, 0.5-1 s; 0: off)",
+    )
     run.add_argument("--quiet", action="store_true", help="print nothing but errors")
     check = sub.add_parser("check", help="compile only: report the graph's size")
     check.add_argument("spec")

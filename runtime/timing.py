@@ -12,7 +12,7 @@ Objects have no limits: they move with the grippers that hold them (and so withi
 toppra works on vectors: a segment is parameterised in the tangent space, as the running sum of
 `pinocchio.difference` between consecutive configurations (exact for revolute and prismatic joints, a
 continuous joint unwrapped, a base's or an object's local velocity for planar and free-flyer joints), with
-the path parameter s the running largest joint motion. The plan stops at every segment boundary (so at
+the path parameter s the running largest motion of a robot joint. The plan stops at every segment boundary (so at
 every grasp change): each segment starts and ends at rest.
 
 What the file then holds is checked by finite differences (`rates`, the same that `plan verify` uses): where
@@ -21,6 +21,7 @@ toppra's grid discretisation exceeds a limit by a little, the segment is slowed 
 
 from __future__ import annotations
 
+import functools
 import logging
 from dataclasses import dataclass, replace
 
@@ -33,10 +34,11 @@ DEFAULT_ACCELERATION = 2.0  # [rad/s² or m/s²] every robot joint's, unless the
 BASE_LINEAR = 0.5  # [m/s] a root joint's translation (no URDF limit: pinocchio adds the joint)
 BASE_ANGULAR = 1.0  # [rad/s] a root joint's rotation
 DEFAULT_VELOCITY = 1.0  # [rad/s or m/s] a robot joint whose URDF gives no velocity limit
-GRID = 2  # toppra gridpoints per interval between two configurations (a 2-configuration segment has 2)
+MIN_GRID = 8  # toppra's gridpoints per segment at least (intervals between configurations subdivided)
+ESTIMATE_POINTS = 24  # configurations `duration` keeps of a segment (an estimate for comparing motions)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Limits:
     """The robots' limits on the tangent space: `dofs` (n,) the velocity indices of robot joints,
     `velocity` (n,) [rad/s or m/s] and `acceleration` (n,) [rad/s² or m/s²] on them."""
@@ -80,22 +82,22 @@ def tangent_path(model: pin.Model, qs: np.ndarray) -> np.ndarray:
     )
 
 
-def rates(model: pin.Model, qs: np.ndarray, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Finite differences of a rest-to-rest motion: mean velocities over each interval (k-1, nv) and the
-    accelerations (k, nv) between the velocities at rest at both ends and those means (at the intervals'
-    middles); intervals of no duration and no motion are skipped; one of no duration but some motion
-    gives an infinite velocity."""
-    steps = np.array([pin.difference(model, qs[i], qs[i + 1]) for i in range(len(qs) - 1)]).reshape(
-        -1, model.nv
-    )
+def rates(
+    model: pin.Model, qs: np.ndarray, times: np.ndarray, dofs: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Finite differences of a rest-to-rest motion on the tangent coordinates `dofs` (n,): mean velocities
+    over each interval (k-1, n) and the accelerations (k', n) between the velocities at rest at both ends
+    and those means (at the intervals' middles); intervals where these coordinates do not move are skipped
+    (they may take no time); one of no duration but some motion gives an infinite velocity."""
+    steps = np.array([pin.difference(model, qs[i], qs[i + 1]) for i in range(len(qs) - 1)])
+    steps = steps.reshape(-1, model.nv)[:, dofs]  # (k-1, n)
     dt = np.diff(times)
     moving = np.abs(steps).max(axis=1, initial=0.0) > 0.0
     with np.errstate(divide="ignore", invalid="ignore"):
         mean = np.where(dt[:, None] > 0.0, steps / np.where(dt > 0.0, dt, 1.0)[:, None], np.inf)
-    mean[~moving & (dt <= 0.0)] = 0.0
-    kept = (dt > 0.0) | moving
-    at = np.concatenate([[times[0]], (times[:-1] + dt / 2.0)[kept], [times[-1]]])
-    vel = np.vstack([np.zeros((1, model.nv)), mean[kept], np.zeros((1, model.nv))])
+    mean[~moving] = 0.0
+    at = np.concatenate([[times[0]], (times[:-1] + dt / 2.0)[moving], [times[-1]]])
+    vel = np.vstack([np.zeros((1, len(dofs))), mean[moving], np.zeros((1, len(dofs)))])
     with np.errstate(divide="ignore", invalid="ignore"):
         acc = np.diff(vel, axis=0) / np.diff(at)[:, None]
     acc[~np.isfinite(acc) & (np.diff(vel, axis=0) == 0.0)] = 0.0
@@ -106,35 +108,48 @@ def excess(model: pin.Model, qs: np.ndarray, times: np.ndarray, lim: Limits) -> 
     """The largest ratio of a finite-difference velocity to its limit, and of an acceleration to its."""
     if len(qs) < 2 or lim.dofs.size == 0:
         return 0.0, 0.0
-    mean, acc = rates(model, qs, times)
-    v = float(np.max(np.abs(mean[:, lim.dofs]) / lim.velocity, initial=0.0))
-    a = float(np.max(np.abs(acc[:, lim.dofs]) / lim.acceleration, initial=0.0))
+    mean, acc = rates(model, qs, times, lim.dofs)
+    v = float(np.max(np.abs(mean) / lim.velocity, initial=0.0))
+    a = float(np.max(np.abs(acc) / lim.acceleration, initial=0.0))
     return v, a
+
+
+def load() -> None:
+    """Import toppra (~0.9 s, scipy) before timing anything, so that its import is not counted as
+    optimisation time."""
+    import toppra.algorithm  # noqa: F401
+
+
+@functools.lru_cache(maxsize=16)
+def _constraints(lim: Limits) -> list:
+    """toppra's velocity and acceleration constraints for `lim`, built once (they format their limits)."""
+    import toppra.constraint
+
+    return [
+        toppra.constraint.JointVelocityConstraint(np.column_stack([-lim.velocity, lim.velocity])),
+        toppra.constraint.JointAccelerationConstraint(np.column_stack([-lim.acceleration, lim.acceleration])),
+    ]
 
 
 def _toppra(s: np.ndarray, x: np.ndarray, lim: Limits) -> np.ndarray:
     """toppra's path velocities ds/dt (m,) at the gridpoints `s` (m,) of the tangent path `x` (m, nv)."""
     import toppra  # ~0.9 s to import (scipy): only when a plan is timed
     import toppra.algorithm
-    import toppra.constraint
 
     logging.getLogger("toppra").setLevel(logging.ERROR)
     robot = toppra.SplineInterpolator(s, x[:, lim.dofs])
+    sub = max(1, -(-MIN_GRID // (len(s) - 1)))  # gridpoints per interval: a short segment gets MIN_GRID
     grid = np.concatenate(
-        [np.linspace(a, b, GRID, endpoint=False) for a, b in zip(s[:-1], s[1:], strict=True)] + [s[-1:]]
+        [np.linspace(a, b, sub, endpoint=False) for a, b in zip(s[:-1], s[1:], strict=True)] + [s[-1:]]
     )
-    constraints = [
-        toppra.constraint.JointVelocityConstraint(np.column_stack([-lim.velocity, lim.velocity])),
-        toppra.constraint.JointAccelerationConstraint(np.column_stack([-lim.acceleration, lim.acceleration])),
-    ]
-    instance = toppra.algorithm.TOPPRA(constraints, robot, gridpoints=grid, solver_wrapper="seidel")
+    instance = toppra.algorithm.TOPPRA(_constraints(lim), robot, gridpoints=grid, solver_wrapper="seidel")
     _, sd, _ = instance.compute_parameterization(0.0, 0.0)
     if sd is None or not np.all(np.isfinite(sd)):
         raise ArithmeticError("toppra found no parameterisation")
     sd = np.maximum(sd, 0.0)
     dt = 2.0 * np.diff(grid) / np.maximum(sd[:-1] + sd[1:], 1e-300)  # constant ds²/dt² per interval
     t = np.concatenate([[0.0], np.cumsum(dt)])
-    return t[::GRID], sd[::GRID]
+    return t[::sub], sd[::sub]
 
 
 def time_segment(model: pin.Model, qs: np.ndarray, lim: Limits) -> tuple[np.ndarray, np.ndarray]:
@@ -142,9 +157,9 @@ def time_segment(model: pin.Model, qs: np.ndarray, lim: Limits) -> tuple[np.ndar
     k = len(qs)
     times, velocities = np.zeros(k), np.zeros((k, model.nv))
     x = tangent_path(model, qs)
-    step = np.abs(np.diff(x, axis=0)).max(axis=1, initial=0.0) if k > 1 else np.zeros(0)
-    s_all = np.concatenate([[0.0], np.cumsum(step)])
-    distinct = np.concatenate([[True], step > 1e-12])  # a repeated configuration takes no time
+    step = np.abs(np.diff(x[:, lim.dofs], axis=0)).max(axis=1, initial=0.0) if k > 1 else np.zeros(0)
+    s_all = np.concatenate([[0.0], np.cumsum(step)])  # the path parameter: the robots' largest motion
+    distinct = np.concatenate([[True], step > 1e-12])  # the robots still (an object by 1e-10): no time
     if distinct.sum() < 2 or lim.dofs.size == 0:
         return times, velocities
     s, xs = s_all[distinct], x[distinct]
@@ -157,6 +172,13 @@ def time_segment(model: pin.Model, qs: np.ndarray, lim: Limits) -> tuple[np.ndar
     v, a = excess(model, qs, times, lim)
     slow = max(1.0, v, np.sqrt(a)) * (1.0 + 1e-9)  # time ×c: velocities /c, accelerations /c²
     return times * slow, velocities / slow + 0.0  # + 0.0: no -0.0 at rest
+
+
+def duration(model: pin.Model, qs: np.ndarray, lim: Limits) -> float:
+    """An estimate [s] of the rest-to-rest time through `qs`: toppra on ESTIMATE_POINTS of them (the
+    optimiser compares motions with it; the plan's own times are time_segment's)."""
+    keep = np.unique(np.linspace(0, len(qs) - 1, min(len(qs), ESTIMATE_POINTS)).round().astype(int))
+    return float(time_segment(model, qs[keep], lim)[0][-1])
 
 
 def time_plan(model: pin.Model, segments: list, lim: Limits) -> list:

@@ -102,4 +102,7 @@ def ur5_box_table() -> Problem:
 
 
 def settings(seed: int = 1, time_limit: float = 5.0) -> PlannerSettings:
-    return PlannerSettings(seed=seed, time_limit=time_limit, goal_samples=2, shortcut_iterations=20)
+    # optimize: a cap no run reaches, so that the optimiser's attempt budget alone ends it (same plans)
+    return PlannerSettings(
+        seed=seed, time_limit=time_limit, goal_samples=2, shortcut_iterations=20, optimize=60.0
+    )

@@ -33,7 +33,9 @@ def test_spec_plans_and_verifies(spec: Path, tmp_path: Path):
 @pytest.mark.parametrize("spec", SPECS, ids=lambda p: p.stem)
 def test_same_seed_gives_the_same_search(spec: Path):
     """An iteration budget (not a time one) makes two runs comparable: same trees, same segments."""
-    compiled = compile_task(str(spec)).with_settings(time_limit=600.0, max_iterations=12, seed=2)
+    compiled = compile_task(str(spec)).with_settings(
+        time_limit=600.0, max_iterations=12, seed=2, optimize=600.0
+    )
     runs = [ConstrainedRRT(compiled.problem, compiled.settings).solve() for _ in range(2)]
     assert runs[0].stats["nodes_per_state"] == runs[1].stats["nodes_per_state"]
     for tree_a, tree_b in zip(runs[0].trees, runs[1].trees, strict=True):

@@ -50,7 +50,11 @@ RATE_TOL = 1e-6  # relative: a finite-difference velocity or acceleration beyond
 
 # -- the keys ------------------------------------------------------------------------------------------------
 STATS_FIRST = ("planning_time_s", "iterations", "nodes", "leaves", "e_distri", "e_foliation")
-TIME_STATS = ("planning_time_s", "total_time_s")  # the only values that differ between identical runs
+TIME_STATS = (
+    "planning_time_s",
+    "total_time_s",
+    "optimize_time_s",
+)  # the only values that differ between identical runs
 
 
 class SceneKeys(TypedDict):

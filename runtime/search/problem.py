@@ -21,7 +21,9 @@ class PlannerSettings:
     leaves the robot free; `shortcut_iterations`: random shortcuts tried on each run of the solution inside
     one leaf; `adaptive`: learn the transition probabilities from what extensions achieve (adaptive.py)
     instead of keeping the graph's; `max_acceleration` [rad/s² or m/s²]: every robot joint's acceleration
-    limit, which the compiler writes into the Problem (the timing and `plan verify` read it there)."""
+    limit, which the compiler writes into the Problem (the timing and `plan verify` read it there);
+    `optimize` [s]: the safety cap on the solution's discrete shortening (search/optimize.py: its budget is
+    counted in attempts), None for its default (half the planning time, within 0.2-1 s), 0 for none."""
 
     seed: int = 0
     time_limit: float = 60.0  # [s]
@@ -31,6 +33,7 @@ class PlannerSettings:
     shortcut_iterations: int = 60
     adaptive: bool = False  # learn transition probabilities from what extensions achieve (see adaptive.py)
     max_acceleration: float = DEFAULT_ACCELERATION  # [rad/s² or m/s²] every robot joint's (timing.py)
+    optimize: float | None = None  # [s] the optimiser's time cap (optimize.py); None: its default, 0: off
 
 
 @dataclass(frozen=True)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from .roadmap import Segment
@@ -25,34 +27,43 @@ def _same_leaf(steer: Steering, a: Segment, b: Segment) -> bool:
     return steer.leaf_key(state, a.configurations[0]) == steer.leaf_key(state, b.configurations[0])
 
 
-def _length(steer: Steering, configs: np.ndarray) -> float:
+def motion_length(steer: Steering, configs: np.ndarray) -> float:
     return sum(steer.max_motion(configs[i], configs[i + 1]) for i in range(len(configs) - 1))
 
 
-def _shorten(steer: Steering, seg: Segment, rng: np.random.Generator, iterations: int) -> Segment:
+def _shorten(steer: Steering, seg: Segment, rng: np.random.Generator, iterations: int, more) -> Segment:
     configs = seg.configurations
     rhs = steer.constraint_set(seg.edge.path_constraints).rhs_from(configs[0])
     for _ in range(iterations):
-        if len(configs) < 3:
+        if len(configs) < 3 or not more():
             break
         i, j = sorted(rng.choice(len(configs), size=2, replace=False))
         if j - i < 2:
             continue
         piece, complete = steer.path(configs[i], configs[j], seg.edge, rhs)
-        if complete and _length(steer, piece) < _length(steer, configs[i : j + 1]) - 1e-9:
+        if complete and motion_length(steer, piece) < motion_length(steer, configs[i : j + 1]) - 1e-9:
             configs = np.vstack([configs[:i], piece, configs[j + 1 :]])
     return Segment(seg.edge, configs)
 
 
+def _always() -> bool:
+    return True
+
+
 def shortcut(
-    steer: Steering, graph, segments: list[Segment], rng: np.random.Generator, iterations: int
+    steer: Steering,
+    graph,
+    segments: list[Segment],
+    rng: np.random.Generator,
+    iterations: int,
+    more: Callable[[], bool] = _always,
 ) -> list[Segment]:
-    """Merge each run into one segment and try `iterations` random shortcuts on it."""
+    """Merge each run into one segment and try `iterations` random shortcuts on it (while `more()`)."""
     out = []
     for run in _runs(steer, segments):
         if len(run) == 1 and run[0].edge.source is not run[0].edge.target:
             out.append(run[0])
             continue
         merged = np.vstack([run[0].configurations] + [s.configurations[1:] for s in run[1:]])
-        out.append(_shorten(steer, Segment(run[0].edge, merged), rng, iterations))
+        out.append(_shorten(steer, Segment(run[0].edge, merged), rng, iterations, more))
     return out

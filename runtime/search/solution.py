@@ -1,11 +1,13 @@
 """The solution once the trees join: the start tree's path to the join, the joining segments, the goal tree's
-path run backwards along the reverse edges, then shortcut inside each leaf and timed (runtime/timing.py)."""
+path run backwards along the reverse edges, then shortcut inside each leaf, shortened (optimize.py) and timed
+(runtime/timing.py)."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from .. import timing
+from .optimize import optimize
 from .problem import PlannerSettings, Problem
 from .roadmap import Segment, Tree
 from .shortcut import shortcut
@@ -19,6 +21,7 @@ def solution(
     steer: Steering,
     rng: np.random.Generator,
     settings: PlannerSettings,
+    planning_time: float,
 ) -> tuple[list[Segment], dict]:
     """The timed motion from the start to the goal through `found` (start node, goal node, segments between)
     and its statistics."""
@@ -29,6 +32,9 @@ def solution(
     for seg in reversed(goal.path_to_root(b)):
         forward.append(Segment(reverse[seg.edge.reverse], seg.configurations[::-1].copy()))
     segments = shortcut(steer, problem.graph, forward, rng, settings.shortcut_iterations)
+    timing.load()
+    segments, stats = optimize(problem, segments, steer, rng, settings, planning_time)
     limits = timing.limits(problem.scene, problem.max_acceleration)
     timed = timing.time_plan(problem.scene.model, segments, limits)
-    return timed, {"execution_time_s": float(timed[-1].times[-1]) if timed else 0.0}
+    stats["execution_time_s"] = float(timed[-1].times[-1]) if timed else 0.0
+    return timed, stats

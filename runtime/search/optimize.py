@@ -1,0 +1,186 @@
+"""The solution's discrete shortening (LA-RRT's "less actions"), after the within-leaf shortcut:
+
+1. Detours: where the plan is twice in the same leaf of a state with a loop edge (a box picked, put down
+   and picked again with the same grasp; a grasp and a release achieving nothing), the motion between is
+   replaced by one inside that leaf (leaf_connect.py: the straight motion, else an RRT-Connect in the leaf),
+   the farthest pair first; where that fails, the original stays.
+2. Runs of loop motions in one leaf are shortcut again (shortcut.py), then each segment boundary is
+   shortcut across (crossing.py) where the two segments then take less time (the plan stops there).
+
+The budget is counted in attempts (ATTEMPTS extensions per detour, CROSSINGS tries per boundary), drawn from
+the planner's seeded generator, so the same spec and seed give the same plan; `cap` [s] is a safety cap on
+the wall time only (when it binds, the plan depends on the machine's speed)."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pinocchio as pin
+
+from .. import timing
+from ..graph import ConstraintGraph
+from .crossing import shortcut_boundaries
+from .leaf_connect import leaf_connect
+from .problem import PlannerSettings, Problem
+from .roadmap import Segment
+from .shortcut import shortcut
+from .steering import Steering
+
+ATTEMPTS = 16  # RRT-Connect extensions tried per detour (the straight motion first)
+CROSSINGS = 8  # straight motions tried across each segment boundary
+DEFAULT_SHARE = 2.0  # default cap: this multiple of the planning time, within [MIN_CAP, MAX_CAP]
+MIN_CAP, MAX_CAP = 0.5, 1.0  # [s]
+
+
+def default_cap(planning_time: float) -> float:
+    """The default safety cap [s]: twice the planning time, at least 0.5 s and at most 1 s (the attempt
+    budget ends the optimisation first on the specs: the cap binds only on a slow or loaded machine)."""
+    return min(MAX_CAP, max(MIN_CAP, DEFAULT_SHARE * planning_time))
+
+
+def grasp_changes(segments: list[Segment]) -> tuple[int, int]:
+    """(grasps, releases): handles added to and removed from the held set (the grasps of the state the plan
+    is in, waypoint states included) from the start to the end of each segment."""
+    states = [segments[0].edge.source] + [s.edge.target for s in segments] if segments else []
+    grasps = releases = 0
+    for a, b in zip(states, states[1:], strict=False):
+        held, now = ({(g.gripper, g.handle) for g in s.grasps} for s in (a, b))
+        grasps, releases = grasps + len(now - held), releases + len(held - now)
+    return grasps, releases
+
+
+def _units(model: pin.Model, j: int) -> list[str]:
+    """'m' or 'rad' for each velocity coordinate of joint j."""
+    joint = model.joints[j]
+    kind = joint.shortname()
+    linear = {"JointModelFreeFlyer": 3, "JointModelPlanar": 2}.get(kind, 0)
+    if linear:
+        return ["m"] * linear + ["rad"] * (joint.nv - linear)
+    return ["m" if "Prismatic" in kind or kind.startswith("JointModelP") else "rad"] * joint.nv
+
+
+def path_length(problem: Problem, segments: list[Segment]) -> dict[str, dict[str, float]]:
+    """Per robot, the length of its joints' path: {"rad": Σ‖Δ rotations‖, "m": Σ‖Δ translations‖}."""
+    scene, model = problem.scene, problem.scene.model
+    groups: dict[tuple[str, str], list[int]] = {}
+    for spec in scene.specs:
+        if spec.kind != "robot":
+            continue
+        for name, _, _, iv in scene.joints():
+            if spec.prefix and name.startswith(spec.prefix):
+                for k, unit in enumerate(_units(model, model.getJointId(name))):
+                    groups.setdefault((spec.name, unit), []).append(iv + k)
+    steps = [
+        pin.difference(model, s.configurations[i], s.configurations[i + 1])
+        for s in segments
+        for i in range(len(s.configurations) - 1)
+    ]
+    deltas = np.array(steps).reshape(-1, model.nv)
+    out: dict[str, dict[str, float]] = {}
+    for (robot, unit), dofs in sorted(groups.items()):
+        out.setdefault(robot, {})[unit] = float(np.linalg.norm(deltas[:, dofs], axis=1).sum())
+    return out
+
+
+class Optimizer:
+    """Shortens a solution of `problem` with the planner's steering and seeded generator."""
+
+    def __init__(
+        self, problem: Problem, steer: Steering, rng: np.random.Generator, settings: PlannerSettings
+    ):
+        self.problem, self.steer, self.rng, self.settings = problem, steer, rng, settings
+        self.graph: ConstraintGraph = problem.graph
+        self.deadline = 0.0
+        self.counts = {"detours_removed": 0, "detours_kept": 0}
+
+    def more(self) -> bool:
+        return time.perf_counter() < self.deadline
+
+    def run(self, segments: list[Segment], cap: float) -> list[Segment]:
+        self.deadline = time.perf_counter() + cap
+        removed = self.counts["detours_removed"]
+        segments = self.remove_detours(segments)
+        if self.counts["detours_removed"] > removed:  # the new motions are RRT paths: shortcut them
+            iterations = self.settings.shortcut_iterations
+            segments = shortcut(self.steer, self.graph, segments, self.rng, iterations, self.more)
+        limits = timing.limits(self.problem.scene, self.problem.max_acceleration)
+
+        def duration(qs: np.ndarray) -> float:
+            return timing.duration(self.steer.model, qs, limits)
+
+        return shortcut_boundaries(self.steer, segments, self.rng, CROSSINGS, self.more, duration)
+
+    # -- detours -----------------------------------------------------------------------------------------
+    def _places(self, segments: list[Segment]) -> list[tuple]:
+        """(configuration, state, leaf key) before the first segment and after each one."""
+        out = [(segments[0].configurations[0], segments[0].edge.source)]
+        out += [(s.configurations[-1], s.edge.target) for s in segments]
+        return [(q, state, self.steer.leaf_key(state, q)) for q, state in out]
+
+    def remove_detours(self, segments: list[Segment]) -> list[Segment]:
+        p, tried = 0, set()
+        while p < len(segments) and self.more():
+            places = self._places(segments)
+            replaced = False
+            for r in range(len(segments), p + 1, -1):
+                q_p, state, key = places[p]
+                if places[r][1] is not state or places[r][2] != key or (p, r, len(segments)) in tried:
+                    continue
+                loop = self.graph.loop_edge(state)
+                if loop is None or all(s.edge is loop for s in segments[p:r]):
+                    continue  # no loop edge to go by, or no detour: the shortcut's business
+                tried.add((p, r, len(segments)))
+                motion = self._connect(loop, q_p, places[r][0])
+                if motion is None:
+                    self.counts["detours_kept"] += 1
+                    continue
+                segments = segments[:p] + [Segment(loop, motion)] + segments[r:]
+                self.counts["detours_removed"] += 1
+                replaced = True
+                break
+            if not replaced:
+                p += 1
+        return segments
+
+    def _connect(self, loop, qa: np.ndarray, qb: np.ndarray) -> np.ndarray | None:
+        cs = self.steer.constraint_set(loop.path_constraints)
+        rhs = cs.rhs_from(qa)
+        if not cs.satisfied(qb, rhs):
+            return None  # the same leaf to the key's rounding, not to the solver's tolerance
+        step, weights = self.settings.step, self.problem.weights
+        return leaf_connect(self.steer, loop, rhs, qa, qb, self.rng, ATTEMPTS, step, weights, self.more)
+
+
+def optimize(
+    problem: Problem,
+    segments: list[Segment],
+    steer: Steering,
+    rng: np.random.Generator,
+    settings: PlannerSettings,
+    planning_time: float,
+) -> tuple[list[Segment], dict]:
+    """The shortened solution and its statistics (grasp changes and path lengths before and after, time);
+    with a cap of 0, the solution as it is and no statistics."""
+    cap = default_cap(planning_time) if settings.optimize is None else settings.optimize
+    if cap <= 0 or not segments:
+        return segments, {}
+    before = grasp_changes(segments), path_length(problem, segments)
+    t0 = time.perf_counter()
+    optimizer = Optimizer(problem, steer, rng, settings)
+    segments = optimizer.run(segments, cap)
+    after = grasp_changes(segments), path_length(problem, segments)
+    stats = {
+        "optimize_time_s": time.perf_counter() - t0,
+        "optimize": {
+            "cap_s": cap,
+            "grasps_before": before[0][0],
+            "releases_before": before[0][1],
+            "grasps_after": after[0][0],
+            "releases_after": after[0][1],
+            "path_length_before": before[1],
+            "path_length_after": after[1],
+            **optimizer.counts,
+        },
+    }
+    return segments, stats

@@ -1,0 +1,73 @@
+"""The solution's discrete shortening (runtime/search/optimize.py): a needless regrasp removed, the plan
+still verified, the same seed giving the same plan, and `--optimize 0` leaving the solution alone."""
+
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+
+from leafwise.compiler.compile import compile_task
+from leafwise.runtime.plan.verify import verify_plan
+from leafwise.runtime.plan.writer import plan_to_json
+from leafwise.runtime.search.optimize import grasp_changes
+from leafwise.runtime.search.rrt import ConstrainedRRT
+
+DOOR = Path(__file__).resolve().parents[1] / "specs" / "door.task"
+REGRASP_SEED = 5  # the UR5 door, seed 5: the search grasps the handle, lets go, and grasps it again
+
+
+@functools.cache
+def _compiled():
+    return compile_task(str(DOOR), visuals=False)
+
+
+def _solve(optimize: float):
+    compiled = _compiled().with_settings(seed=REGRASP_SEED, optimize=optimize)
+    result = ConstrainedRRT(compiled.problem, compiled.settings).solve()
+    assert result.solved
+    return compiled, result
+
+
+@functools.cache
+def _optimised():
+    return _solve(60.0)  # a cap no run reaches: the attempt budget alone ends the optimisation
+
+
+def test_a_needless_regrasp_is_removed_and_the_plan_still_verifies():
+    compiled, result = _optimised()
+    raw = _solve(0.0)[1]
+    assert grasp_changes(raw.segments) == (2, 2)  # what the search found
+    stats = result.stats["optimize"]
+    assert (stats["grasps_before"], stats["releases_before"]) == (2, 2)
+    assert (stats["grasps_after"], stats["releases_after"]) == (1, 1) == grasp_changes(result.segments)
+    assert stats["detours_removed"] >= 1
+    before, after = stats["path_length_before"]["ur5"]["rad"], stats["path_length_after"]["ur5"]["rad"]
+    assert after < before
+    data = plan_to_json(compiled.problem, result, str(DOOR), compiled.resolved.text, REGRASP_SEED)
+    report = verify_plan(data, compiled.problem)
+    assert report.ok, report.problems
+
+
+def test_the_same_seed_gives_the_same_optimised_plan():
+    again = _solve(60.0)[1]
+    first = _optimised()[1]
+    assert [s.edge.name for s in again.segments] == [s.edge.name for s in first.segments]
+    assert all(
+        (a.configurations == b.configurations).all()
+        for a, b in zip(again.segments, first.segments, strict=True)
+    )
+    assert all((a.times == b.times).all() for a, b in zip(again.segments, first.segments, strict=True))
+
+
+def test_optimize_0_leaves_the_solution_and_writes_no_optimiser_stats():
+    result = _solve(0.0)[1]
+    assert "optimize" not in result.stats and "optimize_time_s" not in result.stats
+    assert result.stats["execution_time_s"] > 0.0
+
+
+def test_a_negative_optimize_budget_is_a_usage_error(capsys):
+    from leafwise.cli.main import main
+
+    assert main([str(DOOR), "--optimize", "-1", "--no-rrd"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("leafwise: error: --optimize must be 0 or more") and "Traceback" not in err

@@ -60,7 +60,7 @@ def _parser() -> _Parser:
         "--optimize",
         type=float,
         metavar="SECONDS",
-        help="cap on shortening the plan (default: 2x the planning time, 0.5-1 s; 0: off)",
+        help="wall-time cap on shortening the plan (default 1; 0: off)",
     )
     run.add_argument("--quiet", action="store_true", help="print nothing but errors")
     check = sub.add_parser("check", help="compile only: report the graph's size")

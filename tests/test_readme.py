@@ -58,6 +58,7 @@ def test_readme_run_output_is_what_plan_prints(tmp_path: Path, capsys):
 
     def shape(text: str) -> list[str]:  # times and folders vary by machine
         text = re.sub(r"solved in [0-9.]+ s", "solved in T s", text)
+        text = re.sub(r"optimised in [0-9.]+ s", "optimised in T s", text)
         return [re.sub(r"(plan|recording): .*/", r"\1: DIR/", line) for line in text.strip().splitlines()]
 
     assert shape(printed) == shape(shown)

@@ -8,8 +8,9 @@
    shortcut across (crossing.py) where the two segments then take less time (the plan stops there).
 
 The budget is counted in attempts (ATTEMPTS extensions per detour, CROSSINGS tries per boundary), drawn from
-the planner's seeded generator, so the same spec and seed give the same plan; `cap` [s] is a safety cap on
-the wall time only (when it binds, the plan depends on the machine's speed)."""
+the planner's seeded generator, so the same spec and seed give the same plan; `cap` [s] (`--optimize`, CAP
+by default) is a safety cap on the wall time only: when it binds the plan depends on the machine's speed,
+which a default tied to the planning time would make the rule (the attempts take 0.05-0.5 s on the specs)."""
 
 from __future__ import annotations
 
@@ -28,15 +29,8 @@ from .shortcut import shortcut
 from .steering import Steering
 
 ATTEMPTS = 16  # RRT-Connect extensions tried per detour (the straight motion first)
-CROSSINGS = 8  # straight motions tried across each segment boundary
-DEFAULT_SHARE = 2.0  # default cap: this multiple of the planning time, within [MIN_CAP, MAX_CAP]
-MIN_CAP, MAX_CAP = 0.5, 1.0  # [s]
-
-
-def default_cap(planning_time: float) -> float:
-    """The default safety cap [s]: twice the planning time, at least 0.5 s and at most 1 s (the attempt
-    budget ends the optimisation first on the specs: the cap binds only on a slow or loaded machine)."""
-    return min(MAX_CAP, max(MIN_CAP, DEFAULT_SHARE * planning_time))
+CROSSINGS = 4  # straight motions tried across each segment boundary
+CAP = 1.0  # [s] the default safety cap on the optimiser's wall time
 
 
 def grasp_changes(segments: list[Segment]) -> tuple[int, int]:
@@ -158,11 +152,10 @@ def optimize(
     steer: Steering,
     rng: np.random.Generator,
     settings: PlannerSettings,
-    planning_time: float,
 ) -> tuple[list[Segment], dict]:
     """The shortened solution and its statistics (grasp changes and path lengths before and after, time);
     with a cap of 0, the solution as it is and no statistics."""
-    cap = default_cap(planning_time) if settings.optimize is None else settings.optimize
+    cap = CAP if settings.optimize is None else settings.optimize
     if cap <= 0 or not segments:
         return segments, {}
     before = grasp_changes(segments), path_length(problem, segments)

@@ -23,7 +23,7 @@ class PlannerSettings:
     instead of keeping the graph's; `max_acceleration` [rad/s² or m/s²]: every robot joint's acceleration
     limit, which the compiler writes into the Problem (the timing and `plan verify` read it there);
     `optimize` [s]: the safety cap on the solution's discrete shortening (search/optimize.py: its budget is
-    counted in attempts), None for its default (half the planning time, within 0.2-1 s), 0 for none."""
+    counted in attempts), None for its default (1 s), 0 for none."""
 
     seed: int = 0
     time_limit: float = 60.0  # [s]

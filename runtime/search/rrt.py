@@ -91,8 +91,9 @@ class ConstrainedRRT:
         planning_time = time.perf_counter() - t0
         segments, found_stats = [], {}
         if found:
-            args = (self.problem, found, self.steer, self.rng, self.settings, planning_time)
-            segments, found_stats = solution(self.trees, *args)
+            segments, found_stats = solution(
+                self.trees, self.problem, found, self.steer, self.rng, self.settings
+            )
         stats = exploration_stats(self.trees)
         stats.update(found_stats)
         stats.update(self.policy.stats())

@@ -21,7 +21,6 @@ def solution(
     steer: Steering,
     rng: np.random.Generator,
     settings: PlannerSettings,
-    planning_time: float,
 ) -> tuple[list[Segment], dict]:
     """The timed motion from the start to the goal through `found` (start node, goal node, segments between)
     and its statistics."""
@@ -33,7 +32,7 @@ def solution(
         forward.append(Segment(reverse[seg.edge.reverse], seg.configurations[::-1].copy()))
     segments = shortcut(steer, problem.graph, forward, rng, settings.shortcut_iterations)
     timing.load()
-    segments, stats = optimize(problem, segments, steer, rng, settings, planning_time)
+    segments, stats = optimize(problem, segments, steer, rng, settings)
     limits = timing.limits(problem.scene, problem.max_acceleration)
     timed = timing.time_plan(problem.scene.model, segments, limits)
     stats["execution_time_s"] = float(timed[-1].times[-1]) if timed else 0.0

@@ -36,19 +36,12 @@ PROBLEMS = sorted((REPO / "specs").glob("*.task")) + sorted((REPO / "bench" / "p
 # another place, a door or drawer to another angle or opening) is grasped and released at least once by a
 # single grasp; box_in_drawer's drawer is closed at the start and at the goal, so its handle is held once
 # too (the box cannot enter it closed). No plan of any run has fewer (the table's `min seen` column).
-MINIMUM = {
+ONE_OBJECT = ("door", "humanoid_door", "humanoid_drawer", "pr2_door", "pr2_drawer", "ur5_pick_place")
+MINIMUM = {name: (1, 1) for name in (*ONE_OBJECT, "baxter_1_boxes", "pr2_kitchen")} | {
     "box_in_drawer": (2, 2),
-    "door": (1, 1),
-    "humanoid_door": (1, 1),
-    "humanoid_drawer": (1, 1),
-    "pr2_door": (1, 1),
-    "pr2_drawer": (1, 1),
-    "ur5_pick_place": (1, 1),
-    "baxter_1_boxes": (1, 1),
     "baxter_2_boxes": (2, 2),
-    "baxter_3_boxes": (3, 3),
-    "pr2_kitchen": (1, 1),
     "ur3_spheres": (2, 2),
+    "baxter_3_boxes": (3, 3),
 }
 
 

@@ -13,7 +13,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
-@pytest.mark.parametrize("module", ["bench.run", "bench.compare", "bench.adaptive_ab", "bench.same_plans"])
+@pytest.mark.parametrize(
+    "module", ["bench.run", "bench.compare", "bench.adaptive_ab", "bench.same_plans", "bench.optimize"]
+)
 def test_a_bench_module_starts_from_the_repository_root(module):
     done = subprocess.run(
         [sys.executable, "-m", module, "--help"], cwd=ROOT, capture_output=True, text=True, timeout=60

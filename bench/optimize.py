@@ -33,14 +33,16 @@ REPO = Path(__file__).resolve().parents[1]
 PROBLEMS = sorted((REPO / "specs").glob("*.task")) + sorted((REPO / "bench" / "problems").glob("*.task"))
 
 # The fewest grasp and release events a plan can have, and why: every object the goal moves (a box to
-# another place, a door or drawer to another angle or opening) is grasped and released at least once by a
-# single grasp; box_in_drawer's drawer is closed at the start and at the goal, so its handle is held once
-# too (the box cannot enter it closed). No plan of any run has fewer (the table's `min seen` column).
+# another place, a door or drawer to another angle or opening) is grasped and released at least once;
+# box_in_drawer's drawer is closed at the start and at the goal, so its handle is held once too (the box
+# cannot enter it closed); ur3_spheres swaps two balls with one gripper, so one of them is put down
+# elsewhere meanwhile (3). Baxter's boxes move round a cycle of spots; with two hands each box can be
+# grasped once (a lower bound: a plan needs no fewer). The table's `fewest seen` column: no run has fewer.
 ONE_OBJECT = ("door", "humanoid_door", "humanoid_drawer", "pr2_door", "pr2_drawer", "ur5_pick_place")
 MINIMUM = {name: (1, 1) for name in (*ONE_OBJECT, "baxter_1_boxes", "pr2_kitchen")} | {
     "box_in_drawer": (2, 2),
     "baxter_2_boxes": (2, 2),
-    "ur3_spheres": (2, 2),
+    "ur3_spheres": (3, 3),
     "baxter_3_boxes": (3, 3),
 }
 
@@ -107,7 +109,7 @@ def _median(rows: list[dict], key: str) -> float:
 def table(all_rows: list[dict]) -> str:
     head = (
         "| problem | minimum (grasps/releases) | solved, verified | at the minimum before → after | "
-        "min seen | median path length before → after [rad+m] | median execution before → after [s] | "
+        "fewest seen | median path length before → after [rad+m] | median execution before → after [s] | "
         "median / max optimisation [s] | median planning [s] |"
     )
     lines = [head, "|" + " --- |" * 9]

@@ -1,8 +1,9 @@
-"""The subcommands of `plan` that plan, compile or verify one task: run (the default), check, graph, verify;
-each calls the compiler and the runtime and prints what they found."""
+"""The subcommands of `plan` that plan, compile or verify one task: run (the default), check, graph, verify,
+export; each calls the compiler and the runtime and prints what they found."""
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
@@ -16,6 +17,7 @@ from .usage import (
     EXIT_UNSOLVED,
     distinct_outputs,
     input_file,
+    output_folder,
     output_path,
     positive_seconds,
     spec_path,
@@ -46,6 +48,12 @@ def run(args) -> int:
         raise UsageError(
             f"--seed must be 0 or more, not {args.seed}", None, "seeds are 0 or more, e.g. --seed 1"
         )
+    if args.optimize is not None and not (math.isfinite(args.optimize) and args.optimize >= 0):
+        raise UsageError(
+            f"--optimize must be 0 or more seconds, not {args.optimize:g}",
+            None,
+            "e.g. --optimize 1, or 0: off",
+        )
     out = output_path("--out", args.out or _default_out(spec), spec, f"{spec.stem}.plan.json")
     rrd = None
     if not args.no_rrd:
@@ -58,6 +66,7 @@ def run(args) -> int:
         time_limit=args.time_limit,
         max_iterations=args.iterations,
         adaptive=True if args.adaptive else None,
+        optimize=args.optimize,
     )
     recorder = None
     if rrd is not None:
@@ -97,6 +106,14 @@ def _report(result, out: Path, rrd: Path | None) -> str:
             f"  {len(result.segments)} segments, "
             f"{sum(len(seg.configurations) for seg in result.segments)} configurations"
         )
+    if result.solved and "optimize" in s:
+        o = s["optimize"]
+        lines.append(
+            f"  optimised in {s['optimize_time_s']:.2f} s: grasps {o['grasps_before']} -> {o['grasps_after']}, "
+            f"releases {o['releases_before']} -> {o['releases_after']}"
+        )
+    if result.solved:
+        lines.append(f"  execution {s['execution_time_s']:.1f} s (TOPP-RA, stopping at every segment's end)")
     lines.append(f"plan: {out}")
     if rrd is not None:
         lines.append(f"recording: {rrd}")
@@ -231,3 +248,23 @@ def verify(args) -> int:
     for p in report.problems:
         print(f"  {p}", file=sys.stderr)
     return EXIT_UNSOLVED
+
+
+def export(args) -> int:
+    from leafwise.runtime.plan.export import export as write_trajectories
+    from leafwise.runtime.plan.reader import read_plan
+
+    path = input_file(args.plan, "a plan file", "give a plan file written by `plan SPEC`")
+    stem = path.name.removesuffix(".json").removesuffix(".plan")
+    out = Path(args.out) if args.out else path.parent
+    if out.suffix == f".{args.format}":
+        out = output_path("--out", out, path, f"{stem}.{args.format}")
+    else:
+        out = output_folder("--out", out, "trajectories/")
+    data = read_plan(path)
+    if not data.get("solved"):
+        print(f"{args.plan}: the plan is unsolved: it holds no trajectory to export", file=sys.stderr)
+        return EXIT_UNSOLVED
+    for written in write_trajectories(data, args.plan, args.format, out, stem):
+        _say(args, f"trajectory: {written}")
+    return EXIT_SOLVED

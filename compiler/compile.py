@@ -65,13 +65,15 @@ def compile_task(path: str, visuals: bool = True) -> CompiledTask:
     data, pruned = prune(data, start_name, goal_name)
     graph = bind(data, ProjectorFactory(scene, spec), robot_wide)
     start_state, goal_state = graph.by_name[start_name], graph.by_name[goal_name]
+    settings = planner_settings(task.settings)
+    goal = Goal(goal_state, template, free)
     problem = Problem(
-        scene, graph, q_start, start_state, Goal(goal_state, template, free), np.ones(scene.model.nq)
+        scene, graph, q_start, start_state, goal, np.ones(scene.model.nq), settings.max_acceleration
     )
     check_free(task, scene, q_start, start_state, "scene")
     check_free(task, scene, template, goal_state, "goal", _moved_geometries(configured))
     check_reach(facts)
-    return CompiledTask(task, resolved, graph, problem, planner_settings(task.settings), pruned)
+    return CompiledTask(task, resolved, graph, problem, settings, pruned)
 
 
 def _moved_geometries(configured: Configured) -> frozenset[str]:

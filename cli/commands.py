@@ -53,19 +53,21 @@ def run(args) -> int:
             "--rrd", args.rrd or out.with_suffix("").with_suffix(".rrd"), spec, f"{spec.stem}.rrd"
         )
     distinct_outputs(spec, [("--out", out), ("--rrd" if args.rrd else "the recording", rrd)])
-    compiled = compile_task(str(spec), visuals=not args.no_rrd).with_settings(
-        seed=args.seed,
-        time_limit=args.time_limit,
-        max_iterations=args.iterations,
-        adaptive=True if args.adaptive else None,
-    )
     recorder = None
-    if rrd is not None:
+    if rrd is not None:  # made first: its writer process imports rerun while the task compiles
         from leafwise.runtime.recording.recorder import RerunRecorder
 
         recorder = RerunRecorder(str(rrd), task=args.spec)
     progress = Progress() if sys.stderr.isatty() and not args.quiet else None
     try:
+        compiled = compile_task(
+            str(spec), visuals=False
+        ).with_settings(  # the recording draws collision meshes
+            seed=args.seed,
+            time_limit=args.time_limit,
+            max_iterations=args.iterations,
+            adaptive=True if args.adaptive else None,
+        )
         result = plan(compiled, Observers(recorder, progress))
         data = plan_to_json(
             compiled.problem, result, args.spec, compiled.resolved.text, compiled.settings.seed

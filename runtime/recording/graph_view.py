@@ -1,73 +1,130 @@
-"""The constraint graph as the recording's graph view draws it: node ids, labels, colours, radii, places."""
+"""The constraint graph as the recording's graph view draws it: the main states (waypoint states folded into
+the transitions that pass through them), one small node per transition between two states, and per state
+and transition the counts of the search so far: nodes and leaves per tree, attempts and successes. Plain
+data (no graph objects): it is sent to the recording's writer process."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from .shapes import hashed_color
 
+UNVISITED = (170, 170, 178)  # a state no tree reached yet
+TRANSITION = (110, 110, 110)  # a transition never taken
+TAKEN = (40, 150, 60)  # a transition that reached its target at least once
+SOLUTION = (220, 30, 30)  # the states and transitions the solution goes through
+WIDE = 3.0  # the layout's width over its height
+SOURCE_SIDE = 0.4  # where along its chord a transition's node is drawn (0: at its source)
+
+
+@dataclass(frozen=True)
+class TransitionView:
+    state: str  # the source
+    name: str
+    kind: str
+    probability: float
+    target: str
+
+    @property
+    def id(self) -> str:
+        return f"{self.state} -> {self.name}"
+
+    @property
+    def loop(self) -> bool:
+        return self.target == self.state
+
 
 @dataclass(frozen=True)
 class GraphView:
-    """Parallel lists, one entry per drawn node, and the directed edges between node ids."""
+    """The drawn nodes (states first, then the transitions between two states), their places, the directed
+    edges between ids, every transition (loops included) and each state's leaf constraints (name, rows)."""
 
-    ids: list[str]
-    labels: list[str]
-    colors: list[tuple[int, int, int]]
-    radii: list[float]
-    positions: list[list[float]]  # (n, 2) in the view's units
+    states: list[str]
+    transitions: list[TransitionView]
+    positions: dict[str, list[float]]  # id -> (2,) in the view's units
     edges: list[tuple[str, str]]
+    leaf_rows: dict[str, list[tuple[str, int]]]
+
+    @property
+    def ids(self) -> list[str]:
+        return self.states + [t.id for t in self.transitions if not t.loop]
+
+
+@dataclass
+class GraphCounts:
+    """What the search did so far, per state and transition, as the graph view's labels tell it."""
+
+    nodes: dict[str, list[int]] = field(default_factory=dict)  # state -> [start tree, goal tree]
+    leaves: dict[str, int] = field(default_factory=dict)  # state -> leaves explored (both trees)
+    attempts: dict[tuple[str, str], list[int]] = field(default_factory=dict)  # (state, transition) -> [n, ok]
+    solution: set[str] = field(default_factory=set)  # ids of states and transitions the solution uses
+
+    def node(self, tree_index: int, state: str) -> None:
+        self.nodes.setdefault(state, [0, 0])[tree_index] += 1
+
+    def attempt(self, state: str, transition: str, reached: bool) -> None:
+        counts = self.attempts.setdefault((state, transition), [0, 0])
+        counts[0] += 1
+        counts[1] += int(reached)
 
 
 def graph_view(graph, first: str) -> GraphView:
-    """States as nodes (waypoints small), one small node per transition labelled with its probability."""
-    layout = graph_layout(graph, first)
-    ids, labels, colors, radii, edges = [], [], [], [], []
-    for s in graph.states:
-        ids.append(s.name)
-        labels.append(s.name.split(" | ")[0] if s.waypoint else s.name)
-        colors.append((150, 150, 160) if s.waypoint else hashed_color(s.name))
-        radii.append(5.0 if s.waypoint else 12.0)
-    for state, transitions in graph.transitions.items():
-        for t in transitions:
-            ids.append(_label_id(state, t))
-            labels.append(f"{t.kind} {t.probability:.2f}")
-            colors.append((90, 90, 90))
-            radii.append(2.0)
-            edges += [(state, _label_id(state, t)), (_label_id(state, t), t.edges[0].target.name)]
-            edges += [(e.source.name, e.target.name) for e in t.edges[1:]]
-    return GraphView(ids, labels, colors, radii, [layout[i] for i in ids], edges)
-
-
-def _label_id(state: str, transition) -> str:
-    return f"{state} -> {transition.name}"
-
-
-def graph_layout(graph, first: str) -> dict[str, list[float]]:
-    """Graph view positions: main states on a circle (`first` on top: long labels stack best vertically),
-    waypoints evenly along the chains between them, each transition's label beside its first edge (loops'
-    labels outside the circle)."""
-    mains = sorted(graph.main_states(), key=lambda s: s.name != first)
-    radius = 0.0 if len(mains) == 1 else 200.0 * max(1.0, len(mains) / 2)
+    """Main states on an ellipse (`first` on top), each transition between two of them as a small node on
+    the chord it follows, near its source; loops are told in their state's label."""
+    mains = sorted((s.name for s in graph.main_states()), key=lambda name: name != first)
+    radius = 0.0 if len(mains) == 1 else 60.0 * max(2.0, len(mains) / 2)
     angles = [2 * np.pi * i / len(mains) for i in range(len(mains))]
-    pos = {
-        s.name: radius * np.array([np.sin(a), -0.5 * np.cos(a)]) for s, a in zip(mains, angles, strict=True)
+    pos = {  # an ellipse three times as wide as high: labels are wide, views too
+        name: radius * np.array([WIDE * np.sin(a), -np.cos(a)]) for name, a in zip(mains, angles, strict=True)
     }
-    labels = {}
-    for state, transitions in graph.transitions.items():
-        for t in transitions:
-            a, b = pos[state], pos[t.target.name]
-            chain = [e.target.name for e in t.edges[:-1]]
-            for k, name in enumerate(chain):
-                pos.setdefault(name, a + (b - a) * (k + 1) / (len(chain) + 1))
-            if t.edges[0].target.name == state:  # a loop: outside the circle
-                out = a / np.linalg.norm(a) if np.linalg.norm(a) > 0 else np.array([0.0, -1.0])
-                labels[_label_id(state, t)] = a + 30.0 * out
-            else:
-                d = pos[t.edges[0].target.name] - a
-                normal = np.array([-d[1], d[0]]) / max(float(np.linalg.norm(d)), 1e-9)
-                labels[_label_id(state, t)] = a + d / 2 + 90.0 * normal
-    pos.update(labels)
-    return {k: [float(v[0]), float(v[1])] for k, v in pos.items()}
+    transitions, edges = [], []
+    for state, ts in graph.transitions.items():
+        for t in ts:
+            view = TransitionView(state, t.name, t.kind, float(t.probability), t.target.name)
+            transitions.append(view)
+            if view.loop:
+                continue
+            a, b = pos[state], pos[view.target]
+            d = b - a
+            normal = np.array([-d[1], d[0]]) / max(float(np.linalg.norm(d)), 1e-9)
+            # near its source (chords through the middle would pile their labels up there), a -> b and
+            # b -> a on either side of the chord
+            pos[view.id] = a + d * SOURCE_SIDE + 20.0 * normal
+            edges += [(state, view.id), (view.id, view.target)]
+    positions = {k: [float(v[0]), float(v[1])] for k, v in pos.items()}
+    leaf_rows = {s.name: [(c.name, len(c.rhs)) for c in s.leaf_constraints] for s in graph.states}
+    return GraphView(mains, transitions, positions, edges, leaf_rows)
+
+
+def graph_nodes(view: GraphView, counts: GraphCounts, roles: dict[str, str]):
+    """(labels, colours, radii) of the view's nodes, in `view.ids` order."""
+    labels, colors, radii = [], [], []
+    loops: dict[str, list[TransitionView]] = {}
+    for t in view.transitions:
+        if t.loop:
+            loops.setdefault(t.state, []).append(t)
+    for name in view.states:
+        start, goal = counts.nodes.get(name, (0, 0))
+        lines = ([roles[name].upper()] if name in roles else []) + name.split(", ")
+        lines.append(f"{start} + {goal} nodes, {counts.leaves.get(name, 0)} leaves")
+        lines += [f"{t.kind} {_reached(counts, t)}" for t in loops.get(name, [])]
+        labels.append("\n".join(lines))
+        on_path = name in counts.solution
+        colors.append(SOLUTION if on_path else hashed_color(name) if start + goal else UNVISITED)
+        radii.append(16.0 if on_path or name in roles else 12.0)
+    for t in view.transitions:
+        if t.loop:
+            continue
+        n, ok = counts.attempts.get((t.state, t.name), (0, 0))
+        labels.append(f"{t.kind} {ok}/{n}")
+        on_path = t.id in counts.solution
+        colors.append(SOLUTION if on_path else TAKEN if ok else TRANSITION)
+        radii.append(6.0 if on_path else 3.0 + min(3.0, float(np.log10(1 + n))))
+    return labels, colors, radii
+
+
+def _reached(counts: GraphCounts, t: TransitionView) -> str:
+    n, ok = counts.attempts.get((t.state, t.name), (0, 0))
+    return f"{ok}/{n} reached"

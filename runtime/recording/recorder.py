@@ -1,156 +1,206 @@
-"""A planner observer that writes a Rerun recording (the only module importing rerun, lazily, ~0.4 s): the
-scene (world.py), the graph, the trees in batches, the metrics and the solution."""
+"""A planner observer that writes a Rerun recording without importing rerun: it forks a writer process
+(writer.py) as soon as it is made, which imports rerun (~0.4 s) while the task compiles, and sends it what
+to log as the search goes. Everything that needs the model (the gripper's position at each node, the
+poses, the camera, the colliding pairs) is computed here with pinocchio and coal; the writer only logs.
+One message per iteration: the nodes the trees got since the last one (roots and what failed joins made
+included: every node), the attempts and the failures; the planner waits for the writer only at the end."""
 
 from __future__ import annotations
 
+import multiprocessing
+from collections import deque
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pinocchio as pin
 
 from ..atomic import PendingFile
+from ..model.collision import CollisionChecker
 from ..search.observer import Observer
-from ..search.statistics import exploration_stats
-from .graph_view import graph_view
-from .layout import blueprint, log_series_styles
-from .shapes import camera, leaf_color
-from .summary import summary_markdown
-from .world import World
+from ..search.steering import RESOLUTION, Steering
+from .graph_view import GraphView, graph_view
+from .summary import graph_lines, result_lines
+from .world import Drawn, Poses, World
+from .writer import write_recording
 
-FLUSH_EVERY = 20  # iterations between two batches of tree nodes and metrics
-TREE_NAMES = ("start", "goal")
-TREE_RADIUS = (0.008, 0.012)  # [m] point radii; the goal tree's points are larger
-EDGE_RADIUS = 0.0025  # [m]
+STOP_TIMEOUT = 120.0  # [s] the writer's time to finish the recording once the search ended
+PAIRS_ANALYSED = 60  # the last blocked paths whose colliding bodies a failed search's recording shows
+
+
+class RecordingError(RuntimeError):
+    """The writer process failed: no recording was written."""
+
+
+@dataclass(frozen=True)
+class Opening:
+    """What the writer needs to begin: the scene drawn and posed at the start, the objects' goal poses, the
+    camera (and the drawn geometries hiding the robot from it), the graph view, the summary's parts."""
+
+    application_id: str
+    task: str | None
+    drawn: list[Drawn]
+    start: Poses
+    goal: Poses
+    eye: np.ndarray
+    target: np.ndarray
+    hidden: list[int]
+    view: GraphView
+    roles: dict[str, str]  # state -> "start", "goal" or "start and goal"
+    graph_lines: list[str]
 
 
 class RerunRecorder(Observer):
-    """Records the scene, the graph, the trees (in batches), the metrics and the solution to `path`."""
+    """Records the scene, the goal, the graph, the trees, the failures, the metrics and the solution to
+    `path` (written aside by the writer process, moved into place by `on_finish`)."""
 
     def __init__(self, path: str, application_id: str = "leafwise", task: str | None = None):
-        import rerun  # here, not at module level (~0.3 s), and before the planner's clock starts
-
-        self.rr = rerun
         self.path = Path(path)
         self.application_id = application_id
         self.task = task  # shown in the summary; the planner does not know the task's file
-        self.rec = None
         self._file: PendingFile | None = None  # the recording is written aside, moved into place at the end
         self._iteration = 0
-        # per state: node positions "p", colours "c", radii "r", edge strips "s" and their colours "sc"
-        self._nodes: dict[str, dict[str, list]] = {}
-        self._positions: tuple[dict, dict] = ({}, {})  # per tree: node index -> gripper position (3,)
-        self._dirty: set[str] = set()
+        self._sent = [0, 0]  # per tree: the nodes already sent
+        self._attempts: list[tuple] = []
+        self._failures: list[tuple] = []
+        self._blocked: deque = deque(maxlen=PAIRS_ANALYSED)  # (edge, q_from, q_to) of the last blocked paths
+        context = multiprocessing.get_context("fork")  # no pickled modules: it starts at once
+        self._events = context.Queue()  # put() returns at once: a feeder thread writes the pipe
+        self._process = context.Process(
+            target=write_recording, args=(self._events,), name="leafwise-recording", daemon=True
+        )
+        self._process.start()
 
     # -- observer hooks ------------------------------------------------------------------------------------
     def on_start(self, problem) -> None:
         self.problem = problem
-        self.world = World(self.rr, problem)
+        self.world = World(problem)
         self.path.parent.mkdir(parents=True, exist_ok=True)  # as the atomic writer creates the plan's folder
         self._file = PendingFile(self.path)
-        self.rec = self.rr.RecordingStream(self.application_id)
-        self.rec.save(str(self._file.temporary), default_blueprint=self._blueprint(solved=False))
-        self.world.log(self.rec, problem.q_start)
-        self._log_graph()
-        log_series_styles(self.rr, self.rec)
-        self._log_summary(None)
+        start, goal = problem.start_state.name, problem.goal.state.name
+        eye, target, hidden = self.world.camera(problem.q_start)
+        opening = Opening(
+            self.application_id,
+            self.task,
+            self.world.drawn,
+            self.world.poses(problem.q_start),
+            self.world.poses(problem.goal.template),
+            eye,
+            target,
+            hidden,
+            graph_view(problem.graph, start),
+            {start: "start and goal"} if start == goal else {start: "start", goal: "goal"},
+            graph_lines(problem.graph),
+        )
+        self._events.put(("start", str(self._file.temporary), opening))
 
-    def on_extend(self, iteration: int, tree, node_index: int) -> None:
-        if self.rec is None:
-            return
-        node = tree.nodes[node_index]
-        pos = self.world.ee_position(node.q)
-        self._positions[tree.index][node_index] = pos
-        entry = self._nodes.setdefault(node.state.name, {k: [] for k in ("p", "c", "r", "s", "sc")})
-        color = leaf_color(node.state.name, node.leaf, tree.index)
-        entry["p"].append(pos)
-        entry["c"].append(color)
-        entry["r"].append(TREE_RADIUS[tree.index])
-        if node.parent is not None:
-            parent = self._positions[tree.index].get(node.parent)
-            if parent is None:
-                parent = self.world.ee_position(tree.nodes[node.parent].q)
-            entry["s"].append([parent, pos])
-            entry["sc"].append(color)
-        self._dirty.add(node.state.name)
+    def on_attempt(self, tree, state_name: str, transition, reached: bool, reason) -> None:
+        self._attempts.append((state_name, transition.name, reached))
+
+    def on_projection_failure(self, tree, edge, q_from) -> None:
+        self._failures.append(("projection", edge.name, self.world.ee_position(q_from), None))
+
+    def on_blocked(self, tree, edge, q_from, q_to) -> None:
+        ee = self.world.ee_position
+        self._failures.append(("blocked", edge.name, ee(q_from), ee(q_to)))
+        self._blocked.append((edge, q_from, q_to))
 
     def on_iteration(self, iteration: int, trees) -> None:
         self._iteration = iteration
-        if self.rec is not None and (iteration == 1 or iteration % FLUSH_EVERY == 0):
-            self._flush(iteration, trees)
+        if self._file is not None:
+            self._send(iteration, trees)
 
     def on_finish(self, result) -> None:
-        if self.rec is None:
+        if self._file is None or self._process is None:
             return
         iteration = int(result.stats.get("iterations", self._iteration))
         if result.trees is not None:
-            self._flush(iteration, result.trees)
-        if result.solved and result.segments:
-            self.world.log_plan(self.rec, result.segments)
-        self._log_summary(result)
-        self.rec.send_blueprint(self._blueprint(solved=bool(result.solved)))
+            self._send(iteration, result.trees)
+        names = [f"{s.edge.name} ({len(s.configurations)} configurations)" for s in result.segments]
+        solved = bool(result.solved and result.segments)
+        plan = self.world.plan(result.segments) if solved else None
+        ending = {
+            "solved": solved,
+            "iteration": iteration,
+            "result": result_lines(bool(result.solved), names, dict(result.stats)),
+            "plan": plan,
+            "solution": _solution_ids(self.problem.graph, result.segments) if solved else set(),
+            "collisions": [] if solved else self._colliding_pairs(),
+        }
+        self._events.put(("finish", ending))
         self.close()
 
+    def _send(self, iteration: int, trees) -> None:
+        """The nodes the trees got since the last message, and the attempts and failures since then."""
+        nodes = []
+        for tree in trees:
+            for index in range(self._sent[tree.index], len(tree.nodes)):
+                n = tree.nodes[index]
+                nodes.append((tree.index, index, self.world.ee_position(n.q), n.state.name, n.leaf, n.parent))
+            self._sent[tree.index] = len(tree.nodes)
+        self._events.put(("iteration", iteration, nodes, self._attempts, self._failures))
+        self._attempts, self._failures = [], []
+
+    def _colliding_pairs(self) -> list[tuple[np.ndarray, list[tuple[str, str]], str]]:
+        """Where the last blocked paths stopped (the gripper there), the bodies colliding one step further,
+        and the edge: (position, pairs, edge name) each."""
+        if not self._blocked:
+            return []
+        checker = CollisionChecker(self.problem.scene)
+        steer = Steering(self.problem.scene.model, checker)
+        out = []
+        for edge, q_from, q_to in self._blocked:
+            configs, _ = steer.path(q_from, q_to, edge)
+            last = configs[-1]
+            motion = steer.max_motion(last, q_to)
+            pairs = []
+            if motion > 0:
+                q = pin.interpolate(steer.model, last, q_to, min(1.0, RESOLUTION / motion))
+                pairs = checker.colliding_pairs(q, edge.allowed_contacts)
+            out.append((self.world.ee_position(last), pairs, edge.name))
+        return out
+
+    # -- the end -------------------------------------------------------------------------------------------
     def close(self) -> None:
-        """Flush, disconnect and move the recording into place (safe to call twice)."""
-        if self.rec is None:
+        """Wait for the writer and move the recording into place (safe to call twice)."""
+        process, self._process = self._process, None
+        if process is None:
             return
-        self.rec.flush()
-        self.rec.disconnect()
-        self.rec = None
-        self._file.commit()
+        process.join(STOP_TIMEOUT)
+        if process.is_alive() or process.exitcode != 0:
+            process.kill()
+            process.join()
+            if self._file is not None:
+                self._file.discard()
+            raise RecordingError(f"the recording's writer failed (exit code {process.exitcode})")
+        if self._file is not None:
+            self._file.commit()
 
     def discard(self) -> None:
         """Stop recording and remove the recording's temporary file (an interrupted or failed run leaves no
         recording behind; safe to call twice, and after `close`, whose recording it leaves)."""
-        rec, self.rec = self.rec, None
+        process, self._process = self._process, None
         try:
-            if rec is not None:
-                rec.disconnect()
+            if process is not None:
+                process.kill()
+                process.join()
         finally:
-            if (
-                self._file is not None
-            ):  # after `close` its temporary is already the recording: nothing to remove
+            if self._file is not None:  # after `close` its temporary is already the recording: nothing left
                 self._file.discard()
 
-    # -- graph and summary ---------------------------------------------------------------------------------
-    def _log_graph(self) -> None:
-        """States as nodes (waypoints small), one small node per transition labelled with its probability."""
-        rr, view = self.rr, graph_view(self.problem.graph, self.problem.start_state.name)
-        nodes = rr.GraphNodes(
-            view.ids,
-            positions=view.positions,
-            labels=view.labels,
-            colors=view.colors,
-            radii=view.radii,
-            show_labels=True,
-        )
-        self.rec.log("graph", nodes, rr.GraphEdges(view.edges, graph_type="directed"), static=True)
 
-    def _log_summary(self, result) -> None:
-        """The summary document: the result once known, then the plan, transitions and states."""
-        text = summary_markdown(self.task, self.problem.graph, result)
-        self.rec.log("summary", self.rr.TextDocument(text, media_type="text/markdown"), static=True)
-
-    # -- search and metrics --------------------------------------------------------------------------------
-    def _flush(self, iteration: int, trees) -> None:
-        """Every state's nodes and edges so far (one batch per state) and the metrics, at `iteration`."""
-        rr, rec = self.rr, self.rec
-        rec.set_time("iteration", sequence=iteration)
-        for state in sorted(self._dirty):
-            e, path = self._nodes[state], f"search/{rr.escape_entity_path_part(state)}"
-            rec.log(f"{path}/nodes", rr.Points3D(np.array(e["p"]), colors=e["c"], radii=e["r"]))
-            if e["s"]:
-                rec.log(f"{path}/edges", rr.LineStrips3D(np.array(e["s"]), colors=e["sc"], radii=EDGE_RADIUS))
-        self._dirty.clear()
-        stats = exploration_stats(trees)
-        for name, tree in zip(TREE_NAMES, trees, strict=True):
-            rec.log(f"metrics/nodes/{name}", rr.Scalars(len(tree.nodes)))
-        rec.log("metrics/leaves", rr.Scalars(stats["leaves"]))
-        rec.log("metrics/e_distri", rr.Scalars(stats["e_distri"]))
-        rec.log("metrics/e_foliation", rr.Scalars(stats["e_foliation"]))
-
-    # -- layout --------------------------------------------------------------------------------------------
-    def _blueprint(self, solved: bool):
-        eye, target = camera(
-            self.world.placements(self.problem.q_start), [g for _, g in self.world.geometries]
-        )
-        return blueprint(eye, target, solved)
+def _solution_ids(graph, segments) -> set[str]:
+    """The states the solution passes through and the transitions between two states it follows (the graph
+    view's ids; waypoint states are folded into their transitions)."""
+    of_edge = {}
+    for state, transitions in graph.transitions.items():
+        for t in transitions:
+            for e in t.edges:
+                of_edge.setdefault(id(e), (state, t))
+    ids = set()
+    for seg in segments:
+        state, t = of_edge.get(id(seg.edge), (seg.edge.main_state.name, None))
+        ids.add(state)
+        if t is not None and t.target.name != state:
+            ids |= {t.target.name, f"{state} -> {t.name}"}
+    return ids

@@ -1,4 +1,4 @@
-"""Rerun-free 3D data for the recording: colours, coal mesh arrays, the end-effector point and the camera."""
+"""Rerun-free 3D data for the recording: colours, geometry names, the end-effector point and the camera."""
 
 from __future__ import annotations
 
@@ -9,32 +9,29 @@ import numpy as np
 import pinocchio as pin
 
 TREE_VALUE = (0.85, 0.5)  # HSV value: the goal tree is drawn darker than the start tree
-DEFAULT_GREY = (0.9, 0.9, 0.9, 1.0)  # pinocchio's colour for visuals without a material
-ROBOT_GREY = (0.55, 0.58, 0.65, 1.0)  # drawn instead: light grey vanishes on the light theme
 
 
-def hashed_color(key: str, value: float = 0.85, saturation: float = 0.75) -> tuple[int, int, int]:
-    """A colour that depends only on `key` (stable across runs and machines)."""
-    hue = int.from_bytes(hashlib.sha1(key.encode("utf-8")).digest()[:4], "big") / 2**32
+def hashed_color(
+    key: str, value: float = 0.85, saturation: float = 0.75, hues: tuple[float, float] = (0.0, 1.0)
+) -> tuple[int, int, int]:
+    """A colour that depends only on `key` (stable across runs and machines), its hue within `hues`."""
+    fraction = int.from_bytes(hashlib.sha1(key.encode("utf-8")).digest()[:4], "big") / 2**32
+    hue = hues[0] + (hues[1] - hues[0]) * fraction
     return tuple(int(255 * c) for c in colorsys.hsv_to_rgb(hue, saturation, value))
 
 
 def leaf_color(state: str, leaf, tree_index: int) -> tuple[int, int, int]:
-    """The colour of a tree node: one per (state, leaf), darker in the goal tree."""
-    return hashed_color(f"{state}|{leaf!r}", TREE_VALUE[tree_index])
-
-
-def rgba(color) -> tuple[int, int, int, int]:
-    """A visual's colour in 0-255, pinocchio's default grey replaced by a darker one."""
-    c = ROBOT_GREY if tuple(np.round(color, 3)) == DEFAULT_GREY else color
-    return tuple(int(round(255 * float(v))) for v in c)
+    """The colour of a tree node: one per (state, leaf), darker in the goal tree, never red (the colour
+    of failures)."""
+    return hashed_color(f"{state}|{leaf!r}", TREE_VALUE[tree_index], hues=(0.1, 0.85))
 
 
 def geometry_names(scene) -> list[tuple[str, str, pin.GeometryObject]]:
-    """(model name, geometry name without the model's prefix, geometry) for every visual geometry."""
+    """(model name, geometry name without the model's prefix, geometry) for every collision geometry (the
+    recording draws what the planner checks)."""
     specs, out = scene.specs, []
     by_name = {s.name: s for s in specs}
-    for g in scene.visual.geometryObjects:
+    for g in scene.collision.geometryObjects:
         spec = next((s for s in specs if s.prefix and g.name.startswith(s.prefix)), None)
         spec = spec or by_name.get(scene.geometry_owner.get(g.name, ""))
         if spec is None:
@@ -46,20 +43,6 @@ def geometry_names(scene) -> list[tuple[str, str, pin.GeometryObject]]:
 
 def _strip_prefix(name: str, prefix: str) -> str:
     return name[len(prefix) :] if prefix and name.startswith(prefix) else name
-
-
-def mesh_arrays(bvh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Vertices (n, 3), triangles (m, 3) and per-vertex normals (n, 3) of a coal BVH model."""
-    vertices = np.array(bvh.vertices(), dtype=np.float32)
-    tris = np.array(
-        [[t[0], t[1], t[2]] for t in (bvh.tri_indices(i) for i in range(bvh.num_tris))], dtype=np.uint32
-    )
-    faces = np.cross(vertices[tris[:, 1]] - vertices[tris[:, 0]], vertices[tris[:, 2]] - vertices[tris[:, 0]])
-    normals = np.zeros_like(vertices)
-    for k in range(3):
-        np.add.at(normals, tris[:, k], faces)
-    normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
-    return vertices, tris, normals
 
 
 def end_effector(problem) -> tuple[int, pin.SE3]:
@@ -79,14 +62,54 @@ def end_effector(problem) -> tuple[int, pin.SE3]:
     return (ids[-1] if ids else model.nframes - 1), pin.SE3.Identity()
 
 
-def camera(placements: list[pin.SE3], geometries: list[pin.GeometryObject]) -> tuple[np.ndarray, np.ndarray]:
-    """(eye position, look target): the moving geometry's centre, seen from the front right and above."""
+AZIMUTHS = 12  # directions the camera may look from, around the vertical
+SIGHT_RADIUS = 0.05  # [m] the line of sight's thickness when finding what hides the robot
+
+
+def camera(
+    placements: list[pin.SE3], geometries: list[pin.GeometryObject], robot: list[bool]
+) -> tuple[np.ndarray, np.ndarray, list[int]]:
+    """(eye position, look target, indices of the fixed geometries in the way): the robot's centre (its
+    moving parts', `robot` telling which geometries are the robot's; else all moving geometry's), seen from
+    above at the distance its size asks, from the side (of AZIMUTHS, the front right first) where the
+    fewest fixed bodies (walls) stand in the line of sight; those that still do are listed, for the view
+    to hide."""
     every = np.array([m.translation for m in placements])  # (ngeoms, 3)
-    moving = np.array(
-        [m.translation for m, g in zip(placements, geometries, strict=True) if g.parentJoint != 0]
-    ).reshape(-1, 3)
-    focus = moving if len(moving) else every
+    moving = [g.parentJoint != 0 for g in geometries]
+    arm = [k for k in range(len(geometries)) if moving[k] and robot[k]]
+    focus = every[arm or [k for k in range(len(geometries)) if moving[k]] or list(range(len(geometries)))]
     target = (focus.min(axis=0) + focus.max(axis=0)) / 2
-    size = max(float(np.linalg.norm(every.max(axis=0) - every.min(axis=0))), 0.5)  # [m]
-    direction = np.array([1.0, -1.2, 0.7]) / np.linalg.norm([1.0, -1.2, 0.7])
-    return target + 1.3 * size * direction, target
+    size = max(float(np.linalg.norm(focus.max(axis=0) - focus.min(axis=0))), 0.5)  # [m]
+    fixed = [k for k, g in enumerate(geometries) if g.parentJoint == 0]
+    best = None
+    for i in range(AZIMUTHS):
+        turn = np.arctan2(-1.2, 1.0) + 2 * np.pi * i / AZIMUTHS
+        direction = np.array([np.cos(turn), np.sin(turn), 0.7 * np.hypot(1.0, 1.2)])
+        eye = target + 2.2 * size * direction / np.linalg.norm(direction)
+        hiding = [k for k in fixed if _in_sight(geometries[k].geometry, placements[k], eye, target, size)]
+        if best is None or len(hiding) < len(best[2]):
+            best = (eye, target, hiding)
+    return best
+
+
+def _in_sight(shape, placement: pin.SE3, eye: np.ndarray, target: np.ndarray, size: float) -> bool:
+    """Whether `shape` at `placement` crosses the line of sight from `eye` to `target`, stopped short of the
+    target by a quarter of the focus' size (a table under the robot is not in the way)."""
+    coal = pin.coal
+    axis = target - eye
+    length = float(np.linalg.norm(axis)) - 0.25 * size
+    if length <= 0:
+        return False
+    z = axis / np.linalg.norm(axis)
+    centre = eye + z * length / 2
+    rotation = pin.Quaternion.FromTwoVectors(np.array([0.0, 0.0, 1.0]), z).matrix()
+    result = coal.CollisionResult()
+    coal.collide(
+        shape,
+        coal.Transform3s(placement.rotation, placement.translation),
+        coal.Capsule(SIGHT_RADIUS, length),
+        coal.Transform3s(rotation, centre),
+        coal.CollisionRequest(),
+        result,
+    )
+    return result.isCollision()

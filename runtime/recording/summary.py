@@ -1,14 +1,19 @@
-"""The recording's summary: the task, the result and its statistics, the plan, the transitions and states."""
+"""The recording's summary: the task, the result and its statistics, the plan, what the search tried and
+where it failed, the transitions and states."""
 
 from __future__ import annotations
 
 
-def summary_markdown(task: str | None, graph, result) -> str:
-    """Markdown: the result and its statistics (once known, `result` None before), then the plan,
-    transitions and states."""
+def summary_markdown(task: str | None, result: list[str] | None, story: list[str], graph: list[str]) -> str:
+    """Markdown: the result (`result_lines`, None while planning), the search's `story` (attempts,
+    failures), then the graph's transitions and states (`graph_lines`)."""
     lines = [f"# {task or 'leafwise plan'}", ""]
-    lines += ["*planning…*", ""] if result is None else _result_lines(result)
-    lines += ["", "## Transitions", ""]
+    result = ["*planning…*", ""] if result is None else result
+    return "\n".join(lines + result[:2] + list(story) + [""] + result[2:] + list(graph))
+
+
+def graph_lines(graph) -> list[str]:
+    lines = ["", "## Transitions", ""]
     for state, transitions in graph.transitions.items():
         lines += [
             f"- {state} → **{t.name}** ({t.kind}, p = {t.probability:.3f}, {len(t.edges)} edges)"
@@ -21,16 +26,15 @@ def summary_markdown(task: str | None, graph, result) -> str:
             f"- **{s.name}** ({kind}, {len(s.constraints)} constraints, "
             f"{len(s.leaf_constraints)} leaf constraints)"
         )
-    return "\n".join(lines)
+    return lines
 
 
-def _result_lines(result) -> list[str]:
-    lines = [f"**{'solved' if result.solved else 'not solved'}**, {len(result.segments)} segments", ""]
-    lines += ["| statistic | value |", "|---|---|"] + [
-        f"| {k} | {v:.4g} |" if isinstance(v, float) else f"| {k} | {v} |" for k, v in result.stats.items()
+def result_lines(solved: bool, segments: list[str], stats: dict) -> list[str]:
+    """`segments`: the plan's segments as their edges' names."""
+    lines = [f"**{'solved' if solved else 'not solved'}**, {len(segments)} segments", ""]
+    lines += ["## Statistics", "", "| statistic | value |", "|---|---|"] + [
+        f"| {k} | {v:.4g} |" if isinstance(v, float) else f"| {k} | {v} |" for k, v in stats.items()
     ]
-    lines += ["", "## Plan", ""] + [
-        f"{i}. {seg.edge.name} ({len(seg.configurations)} configurations)"
-        for i, seg in enumerate(result.segments)
-    ]
+    if segments:
+        lines += ["", "## Plan", ""] + [f"{i}. {name}" for i, name in enumerate(segments)]
     return lines

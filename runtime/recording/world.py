@@ -1,66 +1,79 @@
-"""The recording's 3D world: the scene's visual geometry drawn and posed, the end-effector point the trees
-are drawn at, and the solution played on the `plan_time` timeline with the gripper's trace."""
+"""The recording's 3D world, computed where the planner runs (pinocchio and coal, no rerun): the scene's
+collision geometry described for drawing (primitives, or the mesh files its hulls were made of, which the
+viewer reads itself: no mesh is parsed here), posed at a configuration; the point tree nodes are drawn at;
+the camera; the solution's poses and the gripper's trace."""
 
 from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 
-from .shapes import end_effector, geometry_names, hashed_color, mesh_arrays, rgba
+from .shapes import camera, end_effector, geometry_names, hashed_color
 
-TRACE_RADIUS = 0.004  # [m]
+MESH_FILES = (".stl", ".obj", ".glb", ".gltf")  # mesh files the Rerun viewer reads itself
+ROBOT_COLOR = (140, 148, 166, 255)
+OBJECT_COLOR = (235, 140, 40, 255)
+
+
+@dataclass(frozen=True)
+class Drawn:
+    """One geometry to draw at `world/<model>/<name>`: `shape` is ("box", half sizes), ("cylinder",
+    length, radius), ("sphere", radius) or ("mesh", file, scale); `fixed` ones never move."""
+
+    model: str
+    name: str
+    kind: str  # robot | object | environment
+    shape: tuple
+    color: tuple[int, int, int, int]
+    fixed: bool
+
+
+@dataclass(frozen=True)
+class Poses:
+    """Placements of the drawn geometries: translations (n, 3) and quaternions (n, 4, x y z w)."""
+
+    translations: np.ndarray
+    quaternions: np.ndarray
 
 
 class World:
-    """The scene of `problem` as Rerun entities `world/<model>/<geometry>`; `rr` is the rerun module."""
+    """The drawn geometry of `problem`'s scene and its placements at configurations."""
 
-    def __init__(self, rr, problem):
-        self.rr, self.scene = rr, problem.scene
-        self.model = self.scene.model
+    def __init__(self, problem):
+        self.scene, self.model = problem.scene, problem.scene.model
         self.data = self.model.createData()
-        self.visual_data = pin.GeometryData(self.scene.visual)
+        self.geometry_data = pin.GeometryData(self.scene.collision)
         self.ee_frame, self.ee_offset = end_effector(problem)
-        self.geometries = self._geometry_paths()
-
-    def _geometry_paths(self) -> list[tuple[str, pin.GeometryObject]]:
-        """`world/<model>/<geometry>` for every visual geometry, the model's prefix dropped from its name."""
-        escape = self.rr.escape_entity_path_part
-        return [
-            (f"world/{escape(model)}/{escape(local)}", g) for model, local, g in geometry_names(self.scene)
-        ]
-
-    def _shape(self, g: pin.GeometryObject):
-        """The rerun archetype drawing a visual geometry in its own frame, or None for unsupported shapes."""
-        rr, shape, color = self.rr, g.geometry, rgba(g.meshColor)
-        if isinstance(shape, pin.coal.Box):
-            return rr.Boxes3D(half_sizes=[shape.halfSide], colors=[color], fill_mode="solid")
-        if isinstance(shape, pin.coal.Cylinder):
-            return rr.Cylinders3D(
-                lengths=[2 * shape.halfLength], radii=[shape.radius], colors=[color], fill_mode="solid"
-            )
-        if isinstance(shape, pin.coal.Sphere):
-            return rr.Ellipsoids3D(half_sizes=[[shape.radius] * 3], colors=[color], fill_mode="solid")
-        if isinstance(shape, pin.coal.BVHModelBase) and shape.num_tris > 0:
-            vertices, tris, normals = mesh_arrays(shape)  # pinocchio already applied meshScale
-            return rr.Mesh3D(
-                vertex_positions=vertices, triangle_indices=tris, vertex_normals=normals, albedo_factor=color
-            )
-        return None
+        kinds = {s.name: s.kind for s in self.scene.specs}
+        self.drawn, self.indices = [], []  # what is drawn, and its index among the collision geometry
+        for k, (model, name, g) in enumerate(geometry_names(self.scene)):
+            shape = _shape(g)
+            if shape is not None:
+                kind = kinds.get(model, "environment")
+                self.drawn.append(Drawn(model, name, kind, shape, _color(kind, model), g.parentJoint == 0))
+                self.indices.append(k)
 
     def placements(self, q: np.ndarray) -> list[pin.SE3]:
-        pin.updateGeometryPlacements(self.model, self.data, self.scene.visual, self.visual_data, q)
-        return [pin.SE3(self.visual_data.oMg[k]) for k in range(len(self.geometries))]  # copies, not views
+        """The drawn geometries' placements at q (copies)."""
+        pin.updateGeometryPlacements(self.model, self.data, self.scene.collision, self.geometry_data, q)
+        return [pin.SE3(self.geometry_data.oMg[k]) for k in self.indices]
 
-    def log(self, rec, q_start: np.ndarray) -> None:
-        """Shapes once (static); poses at the start: static for fixed geometry, iteration 0 for the rest."""
-        rr = self.rr
-        rec.set_time("iteration", sequence=0)
-        for (path, g), m in zip(self.geometries, self.placements(q_start), strict=True):
-            shape = self._shape(g)
-            if shape is not None:
-                rec.log(path, shape, static=True)
-            pose = rr.Transform3D(translation=m.translation, quaternion=pin.Quaternion(m.rotation).coeffs())
-            rec.log(path, pose, static=g.parentJoint == 0)
+    def poses(self, q: np.ndarray, which: list[int] | None = None) -> Poses:
+        """The poses of the drawn geometries at q (of those in `which` only, when given)."""
+        pin.updateGeometryPlacements(self.model, self.data, self.scene.collision, self.geometry_data, q)
+        oMg = self.geometry_data.oMg
+        indices = self.indices if which is None else [self.indices[i] for i in which]
+        xyzquat = np.array([pin.SE3ToXYZQUAT(oMg[k]) for k in indices]).reshape(-1, 7)
+        return Poses(xyzquat[:, :3], xyzquat[:, 3:])
+
+    def camera(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[int]]:
+        """(eye, look target, indices of the drawn geometries hiding the robot from there) at q."""
+        geometries = [self.scene.collision.geometryObjects[k] for k in self.indices]
+        robot = [d.kind == "robot" for d in self.drawn]
+        return camera(self.placements(q), geometries, robot)
 
     def ee_position(self, q: np.ndarray) -> np.ndarray:
         pin.forwardKinematics(self.model, self.data, q)
@@ -68,45 +81,43 @@ class World:
             pin.updateFramePlacement(self.model, self.data, self.ee_frame) * self.ee_offset
         ).translation.copy()
 
-    # -- the solution --------------------------------------------------------------------------------------
-    def log_plan(self, rec, segments) -> None:
-        """The solution on `plan_time`: one step per configuration, the world posed, the gripper traced."""
-        rr = self.rr
+    def plan(self, segments) -> dict:
+        """The solution, one step per configuration: the moving geometries' poses (k, n_moving, 3 and 4),
+        the gripper's trace (k, 3), where each segment starts, its edge's name, states and colour."""
         steps, starts = [], []
         for seg in segments:
             starts.append(len(steps))
             steps += list(seg.configurations[1:] if steps else seg.configurations)
-        poses = [self.placements(q) for q in steps]  # (k, ngeoms)
-        times = [rr.TimeColumn("plan_time", sequence=range(len(steps)))]
-        for g_index, (path, g) in enumerate(self.geometries):
-            if g.parentJoint == 0:
-                continue
-            translations = np.array([p[g_index].translation for p in poses])  # (k, 3)
-            quaternions = np.array(
-                [pin.Quaternion(p[g_index].rotation).coeffs() for p in poses]
-            )  # (k, 4) xyzw
-            rr.send_columns(
-                path,
-                times,
-                rr.Transform3D.columns(translation=translations, quaternion=quaternions),
-                recording=rec,
-            )
-        trace = np.array([self.ee_position(q) for q in steps])  # (k, 3)
-        rr.send_columns("plan/gripper", times, rr.Points3D.columns(positions=trace), recording=rec)
-        self._log_trace(rec, segments, starts, trace)
+        moving = [i for i, d in enumerate(self.drawn) if not d.fixed]
+        poses = [self.poses(q, moving) for q in steps]
+        return {
+            "moving": moving,
+            "translations": np.array([p.translations for p in poses]),
+            "quaternions": np.array([p.quaternions for p in poses]),
+            "trace": np.array([self.ee_position(q) for q in steps]).reshape(-1, 3),
+            "starts": starts,
+            "names": [f"{s.edge.name}  ({s.edge.source.name} → {s.edge.target.name})" for s in segments],
+            "colors": [hashed_color(s.edge.main_state.name, 0.75) for s in segments],
+        }
 
-    def _log_trace(self, rec, segments, starts: list[int], trace: np.ndarray) -> None:
-        """The gripper's path, a strip per segment coloured by its main state; segment names on `plan/log`."""
-        rr = self.rr
-        ends = starts[1:] + [len(trace)]
-        strips = [trace[max(a - 1, 0) : b] for a, b in zip(starts, ends, strict=True)]
-        colors = [hashed_color(seg.edge.main_state.name, 0.75) for seg in segments]
-        rec.log("plan/trace", rr.LineStrips3D(strips, colors=colors, radii=TRACE_RADIUS), static=True)
-        rec.log("plan/gripper", rr.Points3D.from_fields(radii=[0.012], colors=[(20, 20, 20)]), static=True)
-        rec.reset_time()  # the segment names belong to plan_time only
-        for seg, step in zip(segments, starts, strict=True):
-            rec.set_time("plan_time", sequence=step)
-            rec.log(
-                "plan/log", rr.TextLog(f"{seg.edge.name}  ({seg.edge.source.name} → {seg.edge.target.name})")
-            )
-        rec.reset_time()
+
+def _shape(g: pin.GeometryObject) -> tuple | None:
+    shape = g.geometry
+    if isinstance(shape, pin.coal.Box):
+        return ("box", tuple(float(v) for v in shape.halfSide))
+    if isinstance(shape, pin.coal.Cylinder):
+        return ("cylinder", 2 * float(shape.halfLength), float(shape.radius))
+    if isinstance(shape, pin.coal.Sphere):
+        return ("sphere", float(shape.radius))
+    if g.meshPath and Path(g.meshPath).suffix.lower() in MESH_FILES and Path(g.meshPath).is_file():
+        return ("mesh", g.meshPath, tuple(float(v) for v in g.meshScale))
+    return None
+
+
+def _color(kind: str, model: str) -> tuple[int, int, int, int]:
+    """Robots grey, objects orange, the environment beige (each model its own shade)."""
+    if kind == "robot":
+        return ROBOT_COLOR
+    if kind == "object":
+        return OBJECT_COLOR
+    return (*hashed_color(model, 0.8, 0.3, hues=(0.07, 0.13)), 255)

@@ -72,6 +72,7 @@ class Extender:
             q_target = cs.project(start if k == 0 else q_prev, cs.rhs_from(q_prev))
             if q_target is None:
                 self.counters["projection_failures"] += 1
+                self.forest.observer.on_projection_failure(tree, edge, start if k == 0 else q_prev)
                 return None
             loop = edge.source is edge.target
             if loop and self.steer.max_motion(q_prev, q_target) > self.step:
@@ -80,6 +81,7 @@ class Extender:
                     return None
             configs, complete = self.steer.path(q_prev, q_target, edge)
             if not complete:
+                self.forest.observer.on_blocked(tree, edge, q_prev, q_target)
                 if k == 0 and len(configs) > 1 and self._stays_in_source(edge):  # partial progress
                     segment = self._in_leaf(edge, configs)
                     return self.forest.add(tree, near, configs[-1], edge.source, [segment])

@@ -177,9 +177,10 @@ def test_the_graph_view_folds_waypoints_and_counts_and_highlights_the_solution(s
 def test_the_layout_fits_the_outcome():
     solved = blueprint(np.ones(3), np.zeros(3), True, ["world/apartment/wall_0"])
     failed = blueprint(np.ones(3), np.zeros(3), False, [])
-    assert solved.time_panel.timeline is not None and failed.time_panel.timeline is not None
-    scene = solved.root_container.contents[0]
-    assert scene.name == "motion" and "- /world/apartment/wall_0" in scene.contents
+    assert (solved.time_panel.timeline, failed.time_panel.timeline) == ("plan_time", "iteration")
+    motion, search = solved.root_container.contents[0].contents
+    assert motion.name == "motion" and "- /world/apartment/wall_0" in motion.contents
+    assert "+ /plan/**" in motion.contents and "+ /search/**" in search.contents
     assert failed.root_container.contents[0].name == "search"
 
 
@@ -189,7 +190,7 @@ def test_the_camera_looks_at_the_robot_past_the_walls():
 
     problem = compile_task(str(SPECS / "pr2_door.task"), visuals=False).problem
     world = World(problem)
-    eye, target, hidden = world.camera(problem.q_start)
+    eye, target, hidden = world.camera(problem.q_start, problem.goal.template)
     robot = np.array(
         [
             m.translation

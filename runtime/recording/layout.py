@@ -24,7 +24,7 @@ def log_series_styles(rr, rec, states: list[str]) -> None:
 
 
 def blueprint(eye, target, solved: bool, hidden: list[str]):
-    """Solved: the motion on `plan_time` (the trees faint behind it), the graph with the solution's path,
+    """Solved: the motion on `plan_time` (the trees in a tab beside it), the graph with the solution's path,
     the summary. Failed: the trees and the failures on `iteration`, the graph with its counts, the tree
     sizes, the leaves per state and the summary. The scene seen from `eye` towards `target`, the fixed
     bodies in `hidden` (entity paths of walls in the line of sight) left out."""
@@ -35,17 +35,21 @@ def blueprint(eye, target, solved: bool, hidden: list[str]):
         ever(name, start=rrb.TimeRangeBoundary.infinite(), end=rrb.TimeRangeBoundary.cursor_relative())
         for name in ("iteration", "plan_time")
     ]
-    contents = ["+ /world/**", "+ /goal/**", "+ /search/**", "+ /plan/**"] + [f"- /{p}" for p in hidden]
+    hide = [f"- /{p}" for p in hidden]
+
+    def scene(name: str, contents: list[str]):
+        return rrb.Spatial3DView(
+            name=name,
+            origin="/",
+            contents=contents + hide,
+            background=(245, 245, 245),
+            eye_controls=rrb.EyeControls3D(position=eye, look_target=target, eye_up=(0.0, 0.0, 1.0)),
+            time_ranges=ranges,
+        )
+
+    search = scene("search", ["+ /world/**", "+ /goal/**", "+ /search/**"])
     if solved:
-        contents.append("- /search/failures/**")
-    scene = rrb.Spatial3DView(
-        name="motion" if solved else "search",
-        origin="/",
-        contents=contents,
-        background=(245, 245, 245),
-        eye_controls=rrb.EyeControls3D(position=eye, look_target=target, eye_up=(0.0, 0.0, 1.0)),
-        time_ranges=ranges,
-    )
+        search = rrb.Tabs(scene("motion", ["+ /world/**", "+ /goal/**", "+ /plan/**"]), search)
     graph = rrb.GraphView(name="constraint graph (nodes start + goal; reached/attempts)", origin="/graph")
     sizes = rrb.TimeSeriesView(
         name="tree sizes and leaves", contents=["+ /metrics/nodes/**", "+ /metrics/leaves"]
@@ -66,9 +70,9 @@ def blueprint(eye, target, solved: bool, hidden: list[str]):
         side = rrb.Vertical(
             graph, rrb.Horizontal(sizes, coverage), rrb.Tabs(summary, estimators), row_shares=[5, 2, 3]
         )
-        columns = [2, 3]
+        columns = [1, 1]
     return rrb.Blueprint(
-        rrb.Horizontal(scene, side, column_shares=columns),
+        rrb.Horizontal(search, side, column_shares=columns),
         rrb.TimePanel(timeline="plan_time" if solved else "iteration"),
         rrb.BlueprintPanel(state="collapsed"),
         rrb.SelectionPanel(state="collapsed"),

@@ -78,7 +78,7 @@ class RerunRecorder(Observer):
         self.path.parent.mkdir(parents=True, exist_ok=True)  # as the atomic writer creates the plan's folder
         self._file = PendingFile(self.path)
         start, goal = problem.start_state.name, problem.goal.state.name
-        eye, target, hidden = self.world.camera(problem.q_start)
+        eye, target, hidden = self.world.camera(problem.q_start, problem.goal.template)
         opening = Opening(
             self.application_id,
             self.task,

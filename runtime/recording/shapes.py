@@ -63,29 +63,32 @@ def end_effector(problem) -> tuple[int, pin.SE3]:
 
 
 AZIMUTHS = 12  # directions the camera may look from, around the vertical
+ELEVATION = 0.6  # the camera's height over its horizontal distance to the target
+DISTANCE = 2.0  # the camera's distance to the target over the robot's size
 SIGHT_RADIUS = 0.05  # [m] the line of sight's thickness when finding what hides the robot
 
 
 def camera(
-    placements: list[pin.SE3], geometries: list[pin.GeometryObject], robot: list[bool]
+    placements: list[pin.SE3], geometries: list[pin.GeometryObject], robot: list[bool], goal: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, list[int]]:
-    """(eye position, look target, indices of the fixed geometries in the way): the robot's centre (its
-    moving parts', `robot` telling which geometries are the robot's; else all moving geometry's), seen from
-    above at the distance its size asks, from the side (of AZIMUTHS, the front right first) where the
-    fewest fixed bodies (walls) stand in the line of sight; those that still do are listed, for the view
-    to hide."""
+    """(eye position, look target, indices of the fixed geometries in the way): the robot (its moving
+    parts, `robot` telling which geometries are the robot's; else all moving geometry) and the points
+    `goal` (m, 3: the objects' goal places) framed, seen from above at the distance their size asks, from
+    the side (of AZIMUTHS, the front right first) where the fewest fixed bodies (walls) stand in the line
+    of sight; those that still do are listed, for the view to hide."""
     every = np.array([m.translation for m in placements])  # (ngeoms, 3)
     moving = [g.parentJoint != 0 for g in geometries]
     arm = [k for k in range(len(geometries)) if moving[k] and robot[k]]
     focus = every[arm or [k for k in range(len(geometries)) if moving[k]] or list(range(len(geometries)))]
+    focus = np.vstack([focus, np.asarray(goal).reshape(-1, 3)])
     target = (focus.min(axis=0) + focus.max(axis=0)) / 2
     size = max(float(np.linalg.norm(focus.max(axis=0) - focus.min(axis=0))), 0.5)  # [m]
     fixed = [k for k, g in enumerate(geometries) if g.parentJoint == 0]
     best = None
     for i in range(AZIMUTHS):
         turn = np.arctan2(-1.2, 1.0) + 2 * np.pi * i / AZIMUTHS
-        direction = np.array([np.cos(turn), np.sin(turn), 0.7 * np.hypot(1.0, 1.2)])
-        eye = target + 2.2 * size * direction / np.linalg.norm(direction)
+        direction = np.array([np.cos(turn), np.sin(turn), ELEVATION])
+        eye = target + DISTANCE * size * direction / np.linalg.norm(direction)
         hiding = [k for k in fixed if _in_sight(geometries[k].geometry, placements[k], eye, target, size)]
         if best is None or len(hiding) < len(best[2]):
             best = (eye, target, hiding)

@@ -69,11 +69,13 @@ class World:
         xyzquat = np.array([pin.SE3ToXYZQUAT(oMg[k]) for k in indices]).reshape(-1, 7)
         return Poses(xyzquat[:, :3], xyzquat[:, 3:])
 
-    def camera(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[int]]:
-        """(eye, look target, indices of the drawn geometries hiding the robot from there) at q."""
+    def camera(self, q: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[int]]:
+        """(eye, look target, indices of the drawn geometries hiding the robot from there): the robot at q
+        and the objects at `goal` framed."""
         geometries = [self.scene.collision.geometryObjects[k] for k in self.indices]
         robot = [d.kind == "robot" for d in self.drawn]
-        return camera(self.placements(q), geometries, robot)
+        objects = [i for i, d in enumerate(self.drawn) if d.kind == "object"]
+        return camera(self.placements(q), geometries, robot, self.poses(goal, objects).translations)
 
     def ee_position(self, q: np.ndarray) -> np.ndarray:
         pin.forwardKinematics(self.model, self.data, q)

@@ -18,9 +18,9 @@ from .shapes import leaf_color
 from .summary import summary_markdown
 
 TREE_NAMES = ("start", "goal")
-TREE_RADIUS = (0.008, 0.012)  # [m] point radii; the goal tree's points are larger
-ROOT_RADIUS = 0.025  # [m] the trees' roots: the start, the goal configurations drawn
-EDGE_RADIUS = 0.0025  # [m]
+TREE_RADIUS = (0.006, 0.009)  # [m] point radii; the goal tree's points are larger
+ROOT_RADIUS = 0.02  # [m] the trees' roots: the start, the goal configurations drawn
+EDGE_RADIUS = 0.002  # [m]
 FAILURE_COLOR = (230, 20, 20)
 FAILURE_RADIUS = (0.006, 0.0015, 0.015)  # [m] a failed projection, a blocked path, a collision
 FAILURES_DRAWN = 500  # per kind: a long failing run draws its first ones (the summary counts them all)
@@ -36,6 +36,13 @@ def write_recording(events) -> None:
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     import rerun
 
+    try:
+        _write(rerun, events)
+    except EOFError:  # the planner's process is gone: nobody is left to take the recording
+        return
+
+
+def _write(rerun, events) -> None:
     _, path, opening = events.get()
     writer = Writer(rerun, path, opening)
     steps, due = [], time.monotonic() + PERIOD

@@ -45,6 +45,7 @@ class Opening:
     eye: np.ndarray
     target: np.ndarray
     hidden: list[int]
+    moved: list[int]  # the drawn geometries of the objects the goal moves
     view: GraphView
     roles: dict[str, str]  # state -> "start", "goal" or "start and goal"
     graph_lines: list[str]
@@ -88,6 +89,7 @@ class RerunRecorder(Observer):
             eye,
             target,
             hidden,
+            self.world.moved(problem.q_start, problem.goal.template),
             graph_view(problem.graph, start),
             {start: "start and goal"} if start == goal else {start: "start", goal: "goal"},
             graph_lines(problem.graph),

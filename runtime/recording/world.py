@@ -16,6 +16,7 @@ from .shapes import camera, end_effector, geometry_names, hashed_color
 MESH_FILES = (".stl", ".obj", ".glb", ".gltf")  # mesh files the Rerun viewer reads itself
 ROBOT_COLOR = (140, 148, 166, 255)
 OBJECT_COLOR = (235, 140, 40, 255)
+MOVED = 0.01  # [m] an object the goal moves further (or turns) is drawn at its goal and framed there
 
 
 @dataclass(frozen=True)
@@ -71,11 +72,19 @@ class World:
 
     def camera(self, q: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[int]]:
         """(eye, look target, indices of the drawn geometries hiding the robot from there): the robot at q
-        and the objects at `goal` framed."""
+        and the objects the goal moves, where it puts them, framed."""
         geometries = [self.scene.collision.geometryObjects[k] for k in self.indices]
         robot = [d.kind == "robot" for d in self.drawn]
+        moved = self.moved(q, goal)
+        return camera(self.placements(q), geometries, robot, self.poses(goal, moved).translations)
+
+    def moved(self, q: np.ndarray, goal: np.ndarray) -> list[int]:
+        """The drawn geometries of objects that `goal` places elsewhere than q (by more than MOVED)."""
         objects = [i for i, d in enumerate(self.drawn) if d.kind == "object"]
-        return camera(self.placements(q), geometries, robot, self.poses(goal, objects).translations)
+        start, end = self.poses(q, objects), self.poses(goal, objects)
+        apart = np.linalg.norm(end.translations - start.translations, axis=1) > MOVED
+        turned = 1 - np.abs(np.sum(end.quaternions * start.quaternions, axis=1)) > MOVED**2
+        return [i for i, a, t in zip(objects, apart, turned, strict=True) if a or t]
 
     def ee_position(self, q: np.ndarray) -> np.ndarray:
         pin.forwardKinematics(self.model, self.data, q)

@@ -93,7 +93,7 @@ class Writer:
 
     def _log_world(self) -> None:
         """Shapes once (static), posed at the start (static when fixed, else at iteration 0); the objects
-        also at their goal placements, translucent (`goal/...`)."""
+        the goal moves also at their goal placements, translucent (`goal/...`)."""
         rr, rec, o = self.rr, self.rec, self.opening
         rec.set_time("iteration", sequence=0)
         labelled = set()  # one "goal of <object>" label per object
@@ -101,7 +101,7 @@ class Writer:
             pose = rr.Transform3D(translation=o.start.translations[k], quaternion=o.start.quaternions[k])
             rec.log(path, pose, static=d.fixed)
             self._log_shape(path, d, d.color)
-            if d.kind == "object":
+            if k in o.moved:
                 goal = "goal" + path[len("world") :]
                 rec.log(
                     goal,

@@ -11,7 +11,7 @@ import numpy as np
 import problems
 import pytest
 
-from leafwise.runtime.recording.graph_view import SOLUTION
+from leafwise.runtime.recording.graph_view import SOLUTION, graph_view
 from leafwise.runtime.recording.layout import blueprint
 from leafwise.runtime.recording.recorder import RerunRecorder
 from leafwise.runtime.recording.world import World
@@ -172,6 +172,26 @@ def test_the_graph_view_folds_waypoints_and_counts_and_highlights_the_solution(s
     on_path = [i for i, c in zip(ids[-1], colors[-1], strict=True) if c == red]
     assert "free" in on_path and "ur5.gripper grasps box.top" in on_path
     assert any(" -> " in i for i in on_path), "the transitions taken are highlighted"
+
+
+def test_the_graph_view_of_a_large_graph_folds_its_waypoints_and_keeps_its_nodes_apart():
+    """box_in_drawer: 10 main states and 30 waypoints; drawn: the 10 states and a node per transition
+    between two of them (38 nodes, not 78), no two at the same place."""
+    from leafwise.compiler.compile import compile_task
+
+    problem = compile_task(str(SPECS / "box_in_drawer.task"), visuals=False).problem
+    graph = problem.graph
+    view = graph_view(graph, problem.start_state.name)
+    mains = {s.name for s in graph.main_states()}
+    assert set(view.states) == mains and len(graph.states) > len(mains)
+    between = [t for state, ts in graph.transitions.items() for t in ts if t.target.name != state]
+    every = len(graph.states) + sum(len(ts) for ts in graph.transitions.values())  # as drawn before: 78
+    assert len(view.ids) == len(mains) + len(between) < every
+    places = np.array([view.positions[i] for i in view.ids])
+    apart = np.abs(places[:, None] - places[None]) + np.eye(len(places))[:, :, None] * 1e9  # |dx|, |dy|
+    assert ((apart[:, :, 0] > 60.0) | (apart[:, :, 1] > 16.0)).all(), "no two labels' centres overlap"
+    states = apart[: len(mains), : len(mains)]
+    assert ((states[:, :, 0] > 200.0) | (states[:, :, 1] > 60.0)).all(), "the states' labels stand apart"
 
 
 def test_the_layout_fits_the_outcome():

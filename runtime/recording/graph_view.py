@@ -15,8 +15,9 @@ UNVISITED = (170, 170, 178)  # a state no tree reached yet
 TRANSITION = (110, 110, 110)  # a transition never taken
 TAKEN = (40, 150, 60)  # a transition that reached its target at least once
 SOLUTION = (220, 30, 30)  # the states and transitions the solution goes through
-WIDE = 3.0  # the layout's width over its height
-SOURCE_SIDE = 0.4  # where along its chord a transition's node is drawn (0: at its source)
+WIDE = 2.2  # the layout's width over its height
+PLACES = (0.4, 0.33, 0.47, 0.27, 0.53, 0.6, 0.2, 0.67)  # where along its chord a transition's node may go
+CHAR, LINE = 5.8, 19.0  # the graph view's label font: a character's width, a line's height (view units)
 
 
 @dataclass(frozen=True)
@@ -72,30 +73,57 @@ class GraphCounts:
 
 def graph_view(graph, first: str) -> GraphView:
     """Main states on an ellipse (`first` on top), each transition between two of them as a small node on
-    the chord it follows, near its source; loops are told in their state's label."""
+    the chord it follows, near its source where its label overlaps no other; loops are told in their
+    state's label."""
     mains = sorted((s.name for s in graph.main_states()), key=lambda name: name != first)
-    radius = 0.0 if len(mains) == 1 else 60.0 * max(2.0, len(mains) / 2)
+    radius = 0.0 if len(mains) == 1 else 50.0 * max(2.4, len(mains) / 2)
     angles = [2 * np.pi * i / len(mains) for i in range(len(mains))]
-    pos = {  # an ellipse three times as wide as high: labels are wide, views too
+    pos = {  # an ellipse wider than high: labels are wide, views too
         name: radius * np.array([WIDE * np.sin(a), -np.cos(a)]) for name, a in zip(mains, angles, strict=True)
     }
+    loops: dict[str, list[str]] = {}
     transitions, edges = [], []
     for state, ts in graph.transitions.items():
         for t in ts:
             view = TransitionView(state, t.name, t.kind, float(t.probability), t.target.name)
             transitions.append(view)
             if view.loop:
-                continue
-            a, b = pos[state], pos[view.target]
-            d = b - a
-            normal = np.array([-d[1], d[0]]) / max(float(np.linalg.norm(d)), 1e-9)
-            # near its source (chords through the middle would pile their labels up there), a -> b and
-            # b -> a on either side of the chord
-            pos[view.id] = a + d * SOURCE_SIDE + 20.0 * normal
-            edges += [(state, view.id), (view.id, view.target)]
+                loops.setdefault(state, []).append(t.kind)
+    counts = "999 + 999 nodes, 99 leaves"  # the widest counts line
+    boxes = [_box(pos[name], ["START", *name.split(", "), counts, *loops.get(name, [])]) for name in mains]
+    for view in transitions:
+        if view.loop:
+            continue
+        pos[view.id] = _free_place(pos[view.state], pos[view.target], [view.kind + " 9999/9999"], boxes)
+        boxes.append(_box(pos[view.id], [view.kind + " 9999/9999"]))
+        edges += [(view.state, view.id), (view.id, view.target)]
     positions = {k: [float(v[0]), float(v[1])] for k, v in pos.items()}
     leaf_rows = {s.name: [(c.name, len(c.rhs)) for c in s.leaf_constraints] for s in graph.states}
     return GraphView(mains, transitions, positions, edges, leaf_rows)
+
+
+def _box(centre: np.ndarray, lines: list[str]) -> tuple[np.ndarray, np.ndarray]:
+    """(centre, half size) of a label of `lines` in the view's units (the viewer's font, measured)."""
+    half = np.array([CHAR * max(len(line) for line in lines) / 2 + 5.0, LINE * len(lines) / 2 + 3.0])
+    return centre, half
+
+
+def _free_place(a: np.ndarray, b: np.ndarray, lines: list[str], boxes) -> np.ndarray:
+    """A place on the chord from a to b (near a first, either side of it: a -> b and b -> a apart) where a
+    label of `lines` overlaps the fewest of `boxes`, by area."""
+    d = b - a
+    normal = np.array([-d[1], d[0]]) / max(float(np.linalg.norm(d)), 1e-9)
+    best, least = None, np.inf
+    for along in PLACES:
+        for side in (20.0, 45.0, 70.0):
+            centre = a + d * along + side * normal
+            _, half = _box(centre, lines)
+            overlap = sum(float(np.prod(np.clip(half + h - np.abs(centre - c), 0.0, None))) for c, h in boxes)
+            if overlap < least:
+                best, least = centre, overlap
+            if least == 0.0:
+                return best
+    return best
 
 
 def graph_nodes(view: GraphView, counts: GraphCounts, roles: dict[str, str]):

@@ -43,6 +43,7 @@ def write_recording(events) -> None:
 
 
 def _write(rerun, events) -> None:
+    """Log the iterations in batches, one every PERIOD at most (fewer, larger chunks), until "finish"."""
     _, path, opening = events.get()
     writer = Writer(rerun, path, opening)
     steps, due = [], time.monotonic() + PERIOD
@@ -50,15 +51,15 @@ def _write(rerun, events) -> None:
         try:
             message = events.get(timeout=max(due - time.monotonic(), 0.0))
         except queue.Empty:
-            message = None
-        if message is not None and message[0] == "iteration":
+            message = ("tick",)
+        if message[0] == "iteration":
             steps.append(message[1:])
-        if steps and (message is None or message[0] == "finish" or time.monotonic() >= due):
-            writer.iterations(steps)
-            steps = []
-        if message is None or time.monotonic() >= due:
+        if message[0] != "iteration" or time.monotonic() >= due:  # a tick, the end, or the period is over
+            if steps:
+                writer.iterations(steps)
+                steps = []
             due = time.monotonic() + PERIOD
-        if message is not None and message[0] == "finish":
+        if message[0] == "finish":
             writer.finish(message[1])
             return
 
@@ -352,8 +353,19 @@ class Writer:
         return lines if pairs else lines + ["- none: the paths stopped on a jump or a failed projection"]
 
     def _story(self) -> list[str]:
-        """The attempts per transition and the failures per edge, for the summary."""
-        lines = ["", "## Attempts per transition", "", "| from | transition | reached | attempts |"]
+        """The nodes and leaves per state and tree, the attempts per transition and the failures per edge,
+        for the summary."""
+        lines = [
+            "",
+            "## Nodes per state",
+            "",
+            "| state | start tree | goal tree | leaves |",
+            "|---|---|---|---|",
+        ]
+        for name in self.view.states:
+            start, goal = self.counts.nodes.get(name, (0, 0))
+            lines.append(f"| {name} | {start} | {goal} | {self.counts.leaves.get(name, 0)} |")
+        lines += ["", "## Attempts per transition", "", "| from | transition | reached | attempts |"]
         lines.append("|---|---|---|---|")
         for (state, name), (n, ok) in sorted(self.counts.attempts.items(), key=lambda kv: -kv[1][0]):
             lines.append(f"| {state} | {name} | {ok} | {n} |")

@@ -131,9 +131,11 @@ def test_nodes_tell_their_tree_index_and_leaf_on_hover(solved):
 
 
 def test_the_goal_is_drawn(solved):
-    """The objects at their goal placements, and the goal tree's roots larger than its nodes."""
+    """The objects at their goal placements, the robot at the goal configurations, and the goal tree's roots
+    larger than its nodes."""
     paths = solved[3]
     assert any(p.startswith("/goal/box/") for p in paths), paths
+    assert any(p.startswith("/goal/robot/ur5/") for p in paths), paths
     labels = column(solved[2], "/search/", "Points3D:labels", "/nodes")
     radii = column(solved[2], "/search/", "Points3D:radii", "/nodes")
     roots = [r[0] for label, r in zip(labels, radii, strict=True) if label[0].startswith("goal tree, root")]

@@ -18,6 +18,7 @@ import pinocchio as pin
 from ..atomic import PendingFile
 from ..model.collision import CollisionChecker
 from ..search.observer import Observer
+from ..search.roadmap import GOAL
 from ..search.steering import RESOLUTION, Steering
 from .graph_view import GraphView, graph_view
 from .summary import graph_lines, result_lines
@@ -46,6 +47,7 @@ class Opening:
     target: np.ndarray
     hidden: list[int]
     moved: list[int]  # the drawn geometries of the objects the goal moves
+    robot: list[int]  # the drawn geometries of the robots that move (drawn at the goal configurations)
     view: GraphView
     roles: dict[str, str]  # state -> "start", "goal" or "start and goal"
     graph_lines: list[str]
@@ -76,6 +78,7 @@ class RerunRecorder(Observer):
     def on_start(self, problem) -> None:
         self.problem = problem
         self.world = World(problem)
+        self._robot = [i for i, d in enumerate(self.world.drawn) if d.kind == "robot" and not d.fixed]
         self.path.parent.mkdir(parents=True, exist_ok=True)  # as the atomic writer creates the plan's folder
         self._file = PendingFile(self.path)
         start, goal = problem.start_state.name, problem.goal.state.name
@@ -90,6 +93,7 @@ class RerunRecorder(Observer):
             target,
             hidden,
             self.world.moved(problem.q_start, problem.goal.template),
+            self._robot,
             graph_view(problem.graph, start),
             {start: "start and goal"} if start == goal else {start: "start", goal: "goal"},
             graph_lines(problem.graph),
@@ -134,13 +138,15 @@ class RerunRecorder(Observer):
 
     def _send(self, iteration: int, trees) -> None:
         """The nodes the trees got since the last message, and the attempts and failures since then."""
-        nodes = []
+        nodes, roots = [], []  # roots: the robot's poses at each new goal configuration
         for tree in trees:
             for index in range(self._sent[tree.index], len(tree.nodes)):
                 n = tree.nodes[index]
                 nodes.append((tree.index, index, self.world.ee_position(n.q), n.state.name, n.leaf, n.parent))
+                if tree.index == GOAL and n.parent is None:
+                    roots.append(self.world.poses(n.q, self._robot))
             self._sent[tree.index] = len(tree.nodes)
-        self._events.put(("iteration", iteration, nodes, self._attempts, self._failures))
+        self._events.put(("iteration", iteration, nodes, self._attempts, self._failures, roots))
         self._attempts, self._failures = [], []
 
     def _colliding_pairs(self) -> list[tuple[np.ndarray, list[tuple[str, str]], str]]:

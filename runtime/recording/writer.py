@@ -26,6 +26,7 @@ FAILURE_RADIUS = (0.006, 0.0015, 0.015)  # [m] a failed projection, a blocked pa
 FAILURES_DRAWN = 500  # per kind: a long failing run draws its first ones (the summary counts them all)
 TRACE_RADIUS = 0.004  # [m]
 GOAL_ALPHA = 110  # the objects at their goal placements: translucent
+GOAL_ROBOT = (60, 170, 90, 70)  # the robot at the goal configurations: translucent green
 PERIOD = 0.25  # [s] between two batches logged: the iterations since the last one, each node once
 
 
@@ -77,6 +78,7 @@ class Writer:
         self.failures: dict[str, dict[str, int]] = {"projection": {}, "blocked": {}}  # edge name -> count
         self.drawn = {"projection": 0, "blocked": 0}
         self.labelled: set[str] = set()  # node entities whose labels show on hover only
+        self.goal_robot = False  # whether the robot's goal shapes are logged
         self.iteration = 0
         escape = rr.escape_entity_path_part
         self.paths = [f"world/{escape(d.model)}/{escape(d.name)}" for d in opening.drawn]
@@ -136,12 +138,15 @@ class Writer:
 
     # -- the search ----------------------------------------------------------------------------------------
     def iterations(self, steps) -> None:
-        """Log the nodes, attempts and failures of `steps` [(iteration, nodes, attempts, failures)]."""
+        """Log the nodes, attempts, failures and goal configurations of `steps` [(iteration, nodes, attempts,
+        failures, the robot's poses at each new goal configuration)]."""
         nodes: dict[str, dict[str, list]] = {}  # state -> columns of its new nodes
         failed: dict[str, dict[str, list]] = {kind: _columns() for kind in self.failures}
         metrics: dict[str, list] = {"iteration": []}
         coverage: dict[str, list[tuple[int, int]]] = {}
-        for iteration, new, attempts, failures in steps:
+        for iteration, new, attempts, failures, roots in steps:
+            for poses in roots:
+                self._log_goal_configuration(iteration, poses)
             for tree, index, pos, state, leaf, parent in new:
                 self._node(nodes, coverage, iteration, tree, index, pos, state, leaf, parent)
             for state, transition, reached in attempts:
@@ -149,14 +154,30 @@ class Writer:
             for kind, edge, start, end in failures:
                 self._failure(failed[kind], iteration, kind, edge, start, end)
             self._metrics(metrics, iteration)
+            if new or attempts:  # the graph's counts as they change, iteration by iteration
+                self._stamp(iteration)
+                self._log_graph()
         self.iteration = steps[-1][0]
         for state, columns in nodes.items():
             self._send_nodes(state, columns)
         for kind, columns in failed.items():
             self._send_failures(kind, columns)
         self._send_metrics(metrics, coverage)
-        self._stamp(self.iteration)
-        self._log_graph()
+
+    def _log_goal_configuration(self, iteration: int, poses) -> None:
+        """The robot at the last goal configuration drawn (`goal/robot/...`, translucent): its shapes at the
+        first, its poses at each."""
+        rr, o = self.rr, self.opening
+        paths = ["goal/robot" + self.paths[k][len("world") :] for k in o.robot]
+        if not self.goal_robot:
+            self.goal_robot = True
+            for path, k in zip(paths, o.robot, strict=True):
+                self._log_shape(path, o.drawn[k], GOAL_ROBOT)
+        self._stamp(0 if iteration <= 1 else iteration)
+        for j, path in enumerate(paths):
+            self.rec.log(
+                path, rr.Transform3D(translation=poses.translations[j], quaternion=poses.quaternions[j])
+            )
 
     def _node(self, nodes, coverage, iteration, tree, index, pos, state, leaf, parent) -> None:
         self.positions[tree][index] = pos

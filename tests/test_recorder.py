@@ -11,7 +11,7 @@ import numpy as np
 import problems
 import pytest
 
-from leafwise.runtime.recording.graph_view import SOLUTION, graph_view
+from leafwise.runtime.recording.graph_view import SOLUTION, GraphCounts, graph_view
 from leafwise.runtime.recording.layout import blueprint
 from leafwise.runtime.recording.recorder import RerunRecorder
 from leafwise.runtime.recording.world import World
@@ -240,3 +240,13 @@ def test_a_discarded_recorder_leaves_nothing(tmp_path):
     recorder.discard()
     assert list(tmp_path.iterdir()) == []
     assert recorder._process is None
+
+
+def test_attempts_are_counted_with_why_they_failed():
+    """The planner's on_attempt reason (when it gives one) is counted per transition for the summary."""
+    counts = GraphCounts()
+    for reached, reason in ((False, "projection failed"), (False, "projection failed"), (True, None)):
+        counts.attempt("free", "grasp", reached, reason)
+    counts.attempt("free", "grasp", False, None)
+    assert counts.attempts[("free", "grasp")] == [4, 1]
+    assert counts.reasons[("free", "grasp")] == {"projection failed": 2}

@@ -61,14 +61,19 @@ class GraphCounts:
     leaves: dict[str, int] = field(default_factory=dict)  # state -> leaves explored (both trees)
     attempts: dict[tuple[str, str], list[int]] = field(default_factory=dict)  # (state, transition) -> [n, ok]
     solution: set[str] = field(default_factory=set)  # ids of states and transitions the solution uses
+    reasons: dict[tuple[str, str], dict[str, int]] = field(default_factory=dict)  # failures by reason
 
     def node(self, tree_index: int, state: str) -> None:
         self.nodes.setdefault(state, [0, 0])[tree_index] += 1
 
-    def attempt(self, state: str, transition: str, reached: bool) -> None:
+    def attempt(self, state: str, transition: str, reached: bool, reason: str | None = None) -> None:
+        """One more attempt along `transition` out of `state`; `reason`: why it failed, when known."""
         counts = self.attempts.setdefault((state, transition), [0, 0])
         counts[0] += 1
         counts[1] += int(reached)
+        if not reached and reason:
+            why = self.reasons.setdefault((state, transition), {})
+            why[reason] = why.get(reason, 0) + 1
 
 
 def graph_view(graph, first: str) -> GraphView:

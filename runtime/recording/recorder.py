@@ -101,7 +101,7 @@ class RerunRecorder(Observer):
         self._events.put(("start", str(self._file.temporary), opening))
 
     def on_attempt(self, tree, state_name: str, transition, reached: bool, reason) -> None:
-        self._attempts.append((state_name, transition.name, reached))
+        self._attempts.append((state_name, transition.name, reached, reason))
 
     def on_projection_failure(self, tree, edge, q_from) -> None:
         self._failures.append(("projection", edge.name, self.world.ee_position(q_from), None))

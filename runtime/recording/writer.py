@@ -149,8 +149,8 @@ class Writer:
                 self._log_goal_configuration(iteration, poses)
             for tree, index, pos, state, leaf, parent in new:
                 self._node(nodes, coverage, iteration, tree, index, pos, state, leaf, parent)
-            for state, transition, reached in attempts:
-                self.counts.attempt(state, transition, reached)
+            for state, transition, reached, reason in attempts:
+                self.counts.attempt(state, transition, reached, reason)
             for kind, edge, start, end in failures:
                 self._failure(failed[kind], iteration, kind, edge, start, end)
             self._metrics(metrics, iteration)
@@ -386,10 +386,12 @@ class Writer:
         for name in self.view.states:
             start, goal = self.counts.nodes.get(name, (0, 0))
             lines.append(f"| {name} | {start} | {goal} | {self.counts.leaves.get(name, 0)} |")
-        lines += ["", "## Attempts per transition", "", "| from | transition | reached | attempts |"]
-        lines.append("|---|---|---|---|")
+        lines += ["", "## Attempts per transition", ""]
+        lines += ["| from | transition | reached | attempts | failed most often |", "|---|---|---|---|---|"]
         for (state, name), (n, ok) in sorted(self.counts.attempts.items(), key=lambda kv: -kv[1][0]):
-            lines.append(f"| {state} | {name} | {ok} | {n} |")
+            why = sorted(self.counts.reasons.get((state, name), {}).items(), key=lambda kv: -kv[1])
+            most = f"{why[0][0]} ({why[0][1]})" if why else ""
+            lines.append(f"| {state} | {name} | {ok} | {n} | {most} |")
         for kind, title in (("projection", "Failed projections"), ("blocked", "Blocked paths")):
             counts = self.failures[kind]
             if counts:

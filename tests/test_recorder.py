@@ -201,7 +201,7 @@ def test_the_layout_fits_the_outcome():
     failed = blueprint(np.ones(3), np.zeros(3), False, [])
     assert (solved.time_panel.timeline, failed.time_panel.timeline) == ("plan_time", "iteration")
     motion, search = solved.root_container.contents[0].contents
-    assert motion.name == "motion" and "- /world/apartment/wall_0" in motion.contents
+    assert motion.name == "motion" and "- /world/apartment/wall_0/**" in motion.contents
     assert "+ /plan/**" in motion.contents and "+ /search/**" in search.contents
     assert failed.root_container.contents[0].name == "search"
 
@@ -250,3 +250,27 @@ def test_attempts_are_counted_with_why_they_failed():
     counts.attempt("free", "grasp", False, None)
     assert counts.attempts[("free", "grasp")] == [4, 1]
     assert counts.reasons[("free", "grasp")] == {"projection failed": 2}
+
+
+def test_a_wall_between_the_camera_and_the_robot_is_hidden_and_no_other():
+    """A robot in a closed room smaller than the camera's distance: whichever side the camera takes, one
+    wall stands in its line of sight and is listed to hide; the floor under the robot and a body far
+    away are not."""
+    import pinocchio as pin
+
+    from leafwise.runtime.recording.shapes import camera
+
+    def box(name, joint, half, centre):
+        g = pin.GeometryObject(name, joint, pin.SE3.Identity(), pin.coal.Box(*(2 * np.array(half))))
+        return g, pin.SE3(np.eye(3), np.array(centre, dtype=float))
+
+    walls = [((4, 0.05, 5), (0, 1.2, 5)), ((4, 0.05, 5), (0, -1.2, 5)), ((0.05, 4, 5), (1.2, 0, 5))]
+    walls += [((0.05, 4, 5), (-1.2, 0, 5))]
+    items = [box("base", 1, (0.1, 0.1, 0.2), (0, 0, 0.2)), box("arm", 2, (0.1, 0.1, 0.2), (0, 0, 1.2))]
+    items += [box(f"wall {k}", 0, half, centre) for k, (half, centre) in enumerate(walls)]
+    items += [box("floor", 0, (4, 4, 0.01), (0, 0, -0.01)), box("far", 0, (0.5, 0.5, 0.5), (20, 20, 0))]
+    geometries, placements = [g for g, _ in items], [m for _, m in items]
+    robot = [g.parentJoint != 0 for g in geometries]
+    eye, target, hidden = camera(placements, geometries, robot, np.zeros((0, 3)))
+    assert np.allclose(target, (0, 0, 0.7)) and np.linalg.norm(eye[:2]) > 1.2, "the camera stands outside"
+    assert len(hidden) == 1 and geometries[hidden[0]].name.startswith("wall")

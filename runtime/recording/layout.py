@@ -35,7 +35,7 @@ def blueprint(eye, target, solved: bool, hidden: list[str]):
         ever(name, start=rrb.TimeRangeBoundary.infinite(), end=rrb.TimeRangeBoundary.cursor_relative())
         for name in ("iteration", "plan_time")
     ]
-    hide = [f"- /{p}" for p in hidden]
+    hide = [f"- /{p}/**" for p in hidden]  # the entity and its mesh
 
     def scene(name: str, contents: list[str]):
         return rrb.Spatial3DView(

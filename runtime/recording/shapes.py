@@ -9,6 +9,10 @@ import numpy as np
 import pinocchio as pin
 
 TREE_VALUE = (0.85, 0.5)  # HSV value: the goal tree is drawn darker than the start tree
+AZIMUTHS = 12  # directions the camera may look from, around the vertical
+ELEVATION = 0.6  # the camera's height over its horizontal distance to the target
+DISTANCE = 2.0  # the camera's distance to the target over the robot's size
+SIGHT_RADIUS = 0.05  # [m] the line of sight's thickness when finding what hides the robot
 
 
 def hashed_color(
@@ -60,12 +64,6 @@ def end_effector(problem) -> tuple[int, pin.SE3]:
     names = [f.name for f in model.frames]
     ids = [i for i, n in enumerate(names) if robot is not None and n.startswith(robot.prefix)]
     return (ids[-1] if ids else model.nframes - 1), pin.SE3.Identity()
-
-
-AZIMUTHS = 12  # directions the camera may look from, around the vertical
-ELEVATION = 0.6  # the camera's height over its horizontal distance to the target
-DISTANCE = 2.0  # the camera's distance to the target over the robot's size
-SIGHT_RADIUS = 0.05  # [m] the line of sight's thickness when finding what hides the robot
 
 
 def camera(

@@ -60,9 +60,8 @@ def run(args) -> int:
         recorder = RerunRecorder(str(rrd), task=args.spec)
     progress = Progress() if sys.stderr.isatty() and not args.quiet else None
     try:
-        compiled = compile_task(
-            str(spec), visuals=False
-        ).with_settings(  # the recording draws collision meshes
+        # no visual meshes: the recording draws the collision geometry (the files, read by the viewer)
+        compiled = compile_task(str(spec), visuals=False).with_settings(
             seed=args.seed,
             time_limit=args.time_limit,
             max_iterations=args.iterations,

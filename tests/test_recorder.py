@@ -274,3 +274,18 @@ def test_a_wall_between_the_camera_and_the_robot_is_hidden_and_no_other():
     eye, target, hidden = camera(placements, geometries, robot, np.zeros((0, 3)))
     assert np.allclose(target, (0, 0, 0.7)) and np.linalg.norm(eye[:2]) > 1.2, "the camera stands outside"
     assert len(hidden) == 1 and geometries[hidden[0]].name.startswith("wall")
+
+
+def test_the_summary_tells_the_search_in_tables_whose_rows_keep_their_columns(unsolved):
+    """Nodes per state, attempts per transition (a transition named "transfer | ur5.gripper grasps
+    box.top" stays in one cell), failures per edge."""
+    import re
+
+    (text,) = [
+        c.to_record_batch().column("TextDocument:text").to_pylist()[-1][0]
+        for c in unsolved[1].store().stream().to_chunks()
+        if str(c.entity_path) == "/summary" and c.is_static
+    ]
+    assert "## Nodes per state" in text and "## Attempts per transition" in text and "not solved" in text
+    rows = [line for line in text.splitlines() if line.startswith("| ur5.gripper grasps box.top | transfer")]
+    assert rows and all(len(re.findall(r"(?<!\\)\|", row)) == 6 for row in rows), rows

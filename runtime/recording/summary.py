@@ -33,8 +33,14 @@ def result_lines(solved: bool, segments: list[str], stats: dict) -> list[str]:
     """`segments`: the plan's segments as their edges' names."""
     lines = [f"**{'solved' if solved else 'not solved'}**, {len(segments)} segments", ""]
     lines += ["## Statistics", "", "| statistic | value |", "|---|---|"] + [
-        f"| {k} | {v:.4g} |" if isinstance(v, float) else f"| {k} | {v} |" for k, v in stats.items()
+        f"| {k} | {v:.4g} |" if isinstance(v, float) else f"| {k} | {cell(str(v))} |"
+        for k, v in stats.items()
     ]
     if segments:
         lines += ["", "## Plan", ""] + [f"{i}. {name}" for i, name in enumerate(segments)]
     return lines
+
+
+def cell(text: str) -> str:
+    """`text` in a markdown table's cell: its bars escaped (waypoint names hold " | ")."""
+    return text.replace("|", "\\|")

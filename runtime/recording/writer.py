@@ -15,7 +15,7 @@ import numpy as np
 from .graph_view import GraphCounts, graph_nodes
 from .layout import blueprint, log_series_styles
 from .shapes import leaf_color
-from .summary import summary_markdown
+from .summary import cell, summary_markdown
 
 TREE_NAMES = ("start", "goal")
 TREE_RADIUS = (0.006, 0.009)  # [m] point radii; the goal tree's points are larger
@@ -385,13 +385,13 @@ class Writer:
         ]
         for name in self.view.states:
             start, goal = self.counts.nodes.get(name, (0, 0))
-            lines.append(f"| {name} | {start} | {goal} | {self.counts.leaves.get(name, 0)} |")
+            lines.append(f"| {cell(name)} | {start} | {goal} | {self.counts.leaves.get(name, 0)} |")
         lines += ["", "## Attempts per transition", ""]
         lines += ["| from | transition | reached | attempts | failed most often |", "|---|---|---|---|---|"]
         for (state, name), (n, ok) in sorted(self.counts.attempts.items(), key=lambda kv: -kv[1][0]):
             why = sorted(self.counts.reasons.get((state, name), {}).items(), key=lambda kv: -kv[1])
             most = f"{why[0][0]} ({why[0][1]})" if why else ""
-            lines.append(f"| {state} | {name} | {ok} | {n} | {most} |")
+            lines.append(f"| {cell(state)} | {cell(name)} | {ok} | {n} | {cell(most)} |")
         for kind, title in (("projection", "Failed projections"), ("blocked", "Blocked paths")):
             counts = self.failures[kind]
             if counts:

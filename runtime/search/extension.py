@@ -78,6 +78,7 @@ class Extender:
             if q_target is None:
                 self.counters["projection_failures"] += 1
                 self.attempts.projection_failed(tally, cs.failure, k)
+                self.forest.observer.on_projection_failure(tree, edge, start if k == 0 else q_prev)
                 return None
             loop = edge.source is edge.target
             if loop and self.steer.max_motion(q_prev, q_target) > self.step:
@@ -89,6 +90,7 @@ class Extender:
                     return None
             configs, complete = self.steer.path(q_prev, q_target, edge)
             if not complete:
+                self.forest.observer.on_blocked(tree, edge, q_prev, q_target)
                 if k == 0 and len(configs) > 1 and self._stays_in_source(edge):  # partial progress
                     tally.partial += 1
                     segment = self._in_leaf(edge, configs)

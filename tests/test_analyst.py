@@ -363,3 +363,25 @@ def test_nothing_is_pruned_from_the_specs(capsys):
     code, out, _ = run(capsys, "graph", SPECS / "box_in_drawer.task")
     assert code == 0
     assert out.strip().splitlines()[-1].startswith("pruned: nothing; all 10 states")
+
+
+def test_a_surface_on_a_link_without_collision_geometry_is_named(corpus, capsys):
+    """A contact on a geometry-less link (a URDF frame): nothing could be allowed to touch it, so the start
+    collided for a reason nothing named; now the affordance file's `link:` is pointed at."""
+    urdf = (corpus / "models" / "table.urdf").read_text(encoding="utf-8")
+    frame = '<link name="top_frame"/><joint name="top_joint" type="fixed"><parent link="table"/>'
+    frame += '<child link="top_frame"/><origin xyz="0 0 0.75"/></joint></robot>'
+    (corpus / "models" / "framed_table.urdf").write_text(urdf.replace("</robot>", frame), "utf-8")
+    yaml = (corpus / "affordances" / "table.yaml").read_text(encoding="utf-8")
+    yaml = yaml.replace("../models/table.urdf", "../models/framed_table.urdf").replace(
+        "link: table", "link: top_frame"
+    )
+    yaml = yaml.replace(", 0.75]", ", 0.0]")
+    (corpus / "affordances" / "framed_table.yaml").write_text(yaml, encoding="utf-8")
+    path = write_case(
+        corpus, "framed", "ur5_pick_place", [('"affordances/table.yaml"', '"affordances/framed_table.yaml"')]
+    )
+    code, _, err = run(capsys, "check", path)
+    assert code == 2
+    assert "contact surface 'table.top' is on link 'top_frame', which has no collision geometry" in err
+    assert "framed_table.yaml:" in err.splitlines()[0]

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from leafwise.runtime.model.scene import Scene
 
 from ..affordances.models import Gripper, Handle
+from ..errors import CompileError
 from ..resolve.imports import frame_name
 from ..resolve.resolved import ResolvedTask, Weight
 
@@ -86,7 +87,7 @@ def graph_spec(resolved: ResolvedTask, scene: Scene) -> GraphSpec:
     """The graph stage's input: the resolved task's grippers, handles and objects with the collision
     geometries `scene` loaded (geometries exist once the Scene is built)."""
     surfaces = {
-        s.name: SurfaceInfo(s.name, s.owner, s.frame, _geometries_on(scene, {s.link}), s.polygon)
+        s.name: SurfaceInfo(s.name, s.owner, s.frame, _carrying(scene, s), s.polygon)
         for s in resolved.surfaces.values()
     }
     models = resolved.affordances.items()
@@ -122,6 +123,20 @@ def _object(name: str, resolved: ResolvedTask, scene: Scene, surfaces: dict[str,
     return ObjectInfo(
         name, False, joints, geometries, contact, tuple(surfaces[n] for n in resolved.resting[name])
     )
+
+
+def _carrying(scene: Scene, surface) -> tuple[str, ...]:
+    """The collision geometries of the link a contact surface is on; a link with none cannot carry an object
+    (the object's contact with it could not be allowed, nor checked): a mistake of the affordance file."""
+    found = _geometries_on(scene, {surface.link})
+    if not found:
+        link = surface.link.split("/", 1)[1]
+        raise CompileError(
+            f"contact surface {surface.name!r} is on link '{link}', which has no collision geometry",
+            surface.span,
+            "put the contact on a link with a <collision> element: what rests on the surface touches it there",
+        )
+    return found
 
 
 def _geometries_on(scene: Scene, links: set[str]) -> tuple[str, ...]:

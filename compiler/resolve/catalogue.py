@@ -37,7 +37,10 @@ def catalogue(loaded: dict[str, LoadedAffordance]) -> Catalogue:
         a = item.affordance
         grippers.update({f"{name}.{g.name}": name for g in getattr(a, "grippers", ())})
         handles.update({f"{name}.{h.name}": name for h in getattr(a, "handles", ())})
-        for c in a.contacts:
+        for k, c in enumerate(a.contacts):
             link, frame = f"{name}/{c.link}", frame_name(name, "contact", c.name)
-            surfaces[f"{name}.{c.name}"] = Surface(f"{name}.{c.name}", name, link, frame, flat_polygon(c))
+            span = item.span("contacts", k, "link")
+            surfaces[f"{name}.{c.name}"] = Surface(
+                f"{name}.{c.name}", name, link, frame, flat_polygon(c), span
+            )
     return Catalogue(loaded, grippers, handles, surfaces)

@@ -22,6 +22,7 @@ class Surface:
     link: str  # prefixed
     frame: str
     polygon: tuple[tuple[float, float], ...]  # vertices in the frame's xy plane [m]
+    span: Span | None = field(default=None, compare=False)  # its `link:` in the affordance file
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import json
 import re
-import shutil
 from pathlib import Path
 
 import pytest
@@ -161,12 +160,10 @@ OBSTACLE_URDF = """<?xml version="1.0"?>
 
 
 @pytest.fixture(scope="module")
-def corpus(tmp_path_factory) -> Path:
+def corpus(spec_folder) -> Path:
     """A folder with the specs' affordance files and models, where the cases' tasks are written, and the
     obstacles and the big box some cases import."""
-    root = tmp_path_factory.mktemp("analyst")
-    shutil.copytree(SPECS / "affordances", root / "affordances")
-    shutil.copytree(SPECS / "models", root / "models")
+    root = spec_folder
     for name, size in OBSTACLES.items():
         (root / "models" / f"{name}.urdf").write_text(OBSTACLE_URDF.format(name=name, size=size), "utf-8")
         (root / "affordances" / f"{name}.yaml").write_text(

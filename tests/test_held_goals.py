@@ -4,7 +4,6 @@ misuses are located errors (golden); a plan ends with the grasp held, and `plan 
 from __future__ import annotations
 
 import json
-import shutil
 from pathlib import Path
 
 import pytest
@@ -28,11 +27,8 @@ MISUSES = {  # name: (the goal's lines instead of the box's spot, extra scene li
 
 
 @pytest.fixture(scope="module")
-def workdir(tmp_path_factory) -> Path:
-    root = tmp_path_factory.mktemp("held")
-    shutil.copytree(SPECS / "affordances", root / "affordances")
-    shutil.copytree(SPECS / "models", root / "models")
-    return root
+def workdir(spec_folder) -> Path:
+    return spec_folder
 
 
 def held_task(workdir: Path, name: str, goal: str, scene: str = "", blocks: str = "") -> Path:

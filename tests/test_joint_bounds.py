@@ -4,7 +4,6 @@ limits for the whole task; its misuses are located errors (golden), the planner 
 from __future__ import annotations
 
 import json
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -34,11 +33,8 @@ MISUSES = {
 
 
 @pytest.fixture(scope="module")
-def workdir(tmp_path_factory) -> Path:
-    root = tmp_path_factory.mktemp("bounds")
-    shutil.copytree(SPECS / "affordances", root / "affordances")
-    shutil.copytree(SPECS / "models", root / "models")
-    return root
+def workdir(spec_folder) -> Path:
+    return spec_folder
 
 
 def bounded_task(workdir: Path, name: str, statement: str, where: str = "scene") -> Path:

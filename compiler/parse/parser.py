@@ -183,7 +183,17 @@ class _ToSyntax(Values):
 
     # -- sections and the file --
 
+    def import_item(self, meta, children) -> tuple:
+        token, alias = children[0], (children[1] if len(children) > 1 else None)
+        if alias is not None and "." in alias:
+            raise self._error(
+                f"a model's name cannot hold a '.': {alias}", self._span(alias), "write e.g. `as box_b`"
+            )
+        return token, (self._name(alias) if alias is not None else None)
+
     def imports(self, meta, children) -> list[st.Import]:
+        aliases = {id(token): alias for token, alias in children}
+        children = [token for token, _ in children]
         for token in children:
             if not _unquote(token).strip():
                 raise self._error(
@@ -193,7 +203,7 @@ class _ToSyntax(Values):
                 raise self._error(
                     "an import path cannot hold a NUL character", self._span(token), "retype the path"
                 )
-        return [st.Import(_unquote(token), self._span(token)) for token in children]
+        return [st.Import(_unquote(token), self._span(token), aliases[id(token)]) for token in children]
 
     def __default__(self, data, children, meta):
         """A block (its rule is named by its keyword, one of `BLOCKS`): keyword, statements and span."""

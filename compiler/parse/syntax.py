@@ -42,6 +42,7 @@ class Pose:
 class Import:
     path: str  # as written, relative to the .task file
     span: Span
+    alias: Name | None = None  # `as box_b`: the model's name instead of the file's `name:`
 
 
 @dataclass(frozen=True)

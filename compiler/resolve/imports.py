@@ -3,6 +3,7 @@ make the scene load: one model per file, the operational frames of its grippers,
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from leafwise.runtime.model.scene import FrameSpec, ModelSpec
@@ -19,26 +20,34 @@ def load_imports(imports: tuple[st.Import, ...], task_path: str) -> dict[str, Lo
     """The imported files by model name: robots first, then objects, then environments."""
     base = Path(task_path).parent
     loaded: dict[str, LoadedAffordance] = {}
-    files: dict[Path, st.Import] = {}
+    files: dict[tuple, st.Import] = {}
+    read: dict[Path, LoadedAffordance] = {}  # a file imported under several names is read once
     for imp in imports:
         path = (base / imp.path).resolve()
-        if path in files:
-            first = files[path]
+        key = (path, imp.alias.text if imp.alias else None)
+        if key in files:
+            first = files[key]
             spelt = f" as {first.path!r}" if first.path != imp.path else ""
             raise CompileError(
-                f"{imp.path!r} is imported twice",
+                f"{imp.path!r} is imported twice" + (f" as {imp.alias.text}" if imp.alias else ""),
                 imp.span,
                 f"it is first imported{spelt} at line {first.span.line}, column {first.span.column}; "
-                "remove one",
+                + (
+                    "remove one" if imp.alias else "remove one, or name each instance: `as box_a`, `as box_b`"
+                ),
             )
-        files[path] = imp
-        item = load_affordance(base / imp.path, imp.span)
+        files[key] = imp
+        if path not in read:
+            read[path] = load_affordance(base / imp.path, imp.span)
+        item = read[path]
+        if imp.alias is not None:  # another instance of the file's model, under its own name
+            item = replace(item, affordance=item.affordance.model_copy(update={"name": imp.alias.text}))
         name = item.affordance.name
         if name in loaded:
             raise CompileError(
-                f"two imported files define a model named {name!r}",
-                imp.span,
-                f"the first is {loaded[name].path}; rename one with `name:`",
+                f"two imports define a model named {name!r}",
+                imp.alias.span if imp.alias else imp.span,
+                f"the first is {loaded[name].path}; name this one with `as <name>` (or rename one with `name:`)",
             )
         loaded[name] = item
     return dict(sorted(loaded.items(), key=lambda kv: KIND_ORDER[kv[1].affordance.kind]))

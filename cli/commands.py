@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from leafwise.compiler.compile import compile_task
-from leafwise.errors import PlanFileError, UsageError
+from leafwise.errors import LeafwiseError, PlanFileError, UsageError
 
 from .graph_view import render_dot, render_text
 from .progress import Progress
@@ -61,6 +61,8 @@ def run(args) -> int:
             "--rrd", args.rrd or out.with_suffix("").with_suffix(".rrd"), spec, f"{spec.stem}.rrd"
         )
     distinct_outputs(spec, [("--out", out), ("--rrd" if args.rrd else "the recording", rrd)])
+    if args.portfolio is not None or args.cluster:
+        return _run_portfolio(args, spec, out)
     recorder = None
     if rrd is not None:  # made first: its writer process imports rerun while the task compiles
         from leafwise.runtime.recording.recorder import RerunRecorder
@@ -87,6 +89,59 @@ def run(args) -> int:
         raise
     _say(args, _report(result, out, rrd))
     return EXIT_SOLVED if result.solved else EXIT_UNSOLVED
+
+
+def _run_portfolio(args, spec: Path, out: Path) -> int:
+    """`plan SPEC --portfolio K [--cluster ADDRESS]`: K seeds at once, the first verified plan written."""
+    from leafwise.runtime.plan.writer import write_plan
+    from leafwise.sweep.portfolio import portfolio, record
+
+    k = args.portfolio if args.portfolio is not None else 1
+    if args.cluster is not None and "://" not in args.cluster:
+        raise UsageError(
+            f"--cluster wants a scheduler address, not {args.cluster!r}",
+            None,
+            "e.g. --cluster tcp://127.0.0.1:8786",
+        )
+    if not 1 <= k <= 64:
+        raise UsageError(
+            f"--portfolio must be from 1 to 64, not {k}", None, "e.g. --portfolio 2 (one per core)"
+        )
+    if args.rrd:
+        raise UsageError(
+            "--rrd cannot be given with --portfolio: the members plan without recording",
+            None,
+            "record the winner afterwards with `plan SPEC --seed <its seed>`",
+        )
+    compiled = compile_task(str(spec), visuals=False)  # a mistake in the task is the user's: said once, here
+    first = args.seed if args.seed is not None else compiled.settings.seed
+    settings = {
+        "time_limit": args.time_limit,
+        "max_iterations": args.iterations,
+        "adaptive": True if args.adaptive else None,
+        "optimize": args.optimize,
+    }
+    outcome = portfolio(str(spec), k, first, settings, args.cluster, compiled)
+    if not outcome.results or all("data" not in r for r in outcome.results):
+        errors = (
+            "; ".join(sorted({r.get("error", "no result") for r in outcome.results})) or "no member ended"
+        )
+        raise LeafwiseError(f"the portfolio's members failed: {errors}")
+    chosen = outcome.winner or min((r for r in outcome.results if "data" in r), key=lambda r: r["index"])
+    data = chosen["data"]
+    data["stats"]["portfolio"] = record(outcome)
+    write_plan(out, data)
+    w = outcome.winner
+    if w is not None:
+        _say(
+            args,
+            f"solved by member {w['index'] + 1} of {k} (seed {w['seed']}) in {w['planning_time_s']:.2f} s "
+            f"of planning, {outcome.wall_s:.2f} s of wall time\n  plan it again: plan {args.spec} --seed "
+            f"{w['seed']}\nplan: {out}",
+        )
+        return EXIT_SOLVED
+    _say(args, f"no member of the portfolio ({k} seeds from {first}) found a verified plan\nplan: {out}")
+    return EXIT_UNSOLVED
 
 
 def _report(result, out: Path, rrd: Path | None) -> str:

@@ -66,6 +66,15 @@ def _parser() -> _Parser:
         metavar="SECONDS",
         help="wall-time cap on shortening the plan (default 1; 0: off)",
     )
+    run.add_argument(
+        "--portfolio",
+        type=int,
+        metavar="K",
+        help="plan K seeds at once (the spec's seed and the next K-1); the first verified plan wins",
+    )
+    run.add_argument(
+        "--cluster", metavar="tcp://HOST:PORT", help="run the portfolio's members on a Dask cluster"
+    )
     run.add_argument("--quiet", action="store_true", help="print nothing but errors")
     check = sub.add_parser("check", help="compile only: report the graph's size")
     check.add_argument("spec")

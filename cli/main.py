@@ -97,6 +97,10 @@ def main(argv: list[str] | None = None) -> int:
         pass
     try:
         args = _args(argv)
+        if args.command == "run" and not args.no_rrd:  # the recording's writer imports rerun meanwhile
+            from leafwise.runtime.recording.process import start_writer
+
+            start_writer()
         if args.command == "sweep":
             return sweep.sweep(args)
         from . import commands  # the compiler and the runtime: imported once a subcommand needs them

@@ -234,6 +234,16 @@ def test_the_planner_and_the_recorder_do_not_import_rerun():
     assert out.stdout.strip() == "False"
 
 
+def test_the_writer_process_needs_no_model_library():
+    """Forked before the task compiles, the writer imports rerun and plain-data modules, not pinocchio."""
+    code = (
+        "import sys, leafwise.runtime.recording.process, leafwise.runtime.recording.writer, "
+        "leafwise.runtime.recording.messages; print('pinocchio' in sys.modules, 'rerun' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False"]
+
+
 def test_a_discarded_recorder_leaves_nothing(tmp_path):
     recorder = RerunRecorder(str(tmp_path / "run.rrd"))
     recorder.on_start(problems.ur5_box_table())

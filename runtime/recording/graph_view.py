@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .shapes import hashed_color
+from .colors import hashed_color
 
 UNVISITED = (170, 170, 178)  # a state no tree reached yet
 TRANSITION = (110, 110, 110)  # a transition never taken

@@ -14,7 +14,7 @@ SERIES_STYLES = {  # entity path: (colour, name)
 
 def log_series_styles(rr, rec, states: list[str]) -> None:
     """The metrics' colours and names, and one series of leaves explored per state (the coverage view)."""
-    from .shapes import hashed_color
+    from .colors import hashed_color
 
     for path, (color, name) in SERIES_STYLES.items():
         rec.log(path, rr.SeriesLines(colors=[color], names=[name], widths=[2.0]), static=True)

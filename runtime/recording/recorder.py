@@ -1,15 +1,14 @@
-"""A planner observer that writes a Rerun recording without importing rerun: it forks a writer process
-(writer.py) as soon as it is made, which imports rerun (~0.4 s) while the task compiles, and sends it what
-to log as the search goes. Everything that needs the model (the gripper's position at each node, the
-poses, the camera, the colliding pairs) is computed here with pinocchio and coal; the writer only logs.
-One message per iteration: the nodes the trees got since the last one (roots and what failed joins made
-included: every node), the attempts and the failures; the planner waits for the writer only at the end."""
+"""A planner observer that writes a Rerun recording without importing rerun: a writer process (writer.py,
+forked by process.py when the command line starts or when the recorder is made) imports rerun (~0.4 s)
+while the task compiles, and the recorder sends it what to log as the search goes. Everything that needs
+the model (the gripper's position at each node, the poses, the camera, the colliding pairs) is computed
+here with pinocchio and coal; the writer only logs. One message per iteration: the nodes the trees got
+since the last one (roots and what failed joins made included: every node), the attempts and the
+failures; the planner waits for the writer only at the end."""
 
 from __future__ import annotations
 
-import multiprocessing
 from collections import deque
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -20,10 +19,11 @@ from ..model.collision import CollisionChecker
 from ..search.observer import Observer
 from ..search.roadmap import GOAL
 from ..search.steering import RESOLUTION, Steering
-from .graph_view import GraphView, graph_view
+from .graph_view import graph_view
+from .messages import Opening
+from .process import take_writer
 from .summary import graph_lines, result_lines
-from .world import Drawn, Poses, World
-from .writer import write_recording
+from .world import World
 
 STOP_TIMEOUT = 120.0  # [s] the writer's time to finish the recording once the search ended
 PAIRS_ANALYSED = 60  # the last blocked paths whose colliding bodies a failed search's recording shows
@@ -31,26 +31,6 @@ PAIRS_ANALYSED = 60  # the last blocked paths whose colliding bodies a failed se
 
 class RecordingError(RuntimeError):
     """The writer process failed: no recording was written."""
-
-
-@dataclass(frozen=True)
-class Opening:
-    """What the writer needs to begin: the scene drawn and posed at the start, the objects' goal poses, the
-    camera (and the drawn geometries hiding the robot from it), the graph view, the summary's parts."""
-
-    application_id: str
-    task: str | None
-    drawn: list[Drawn]
-    start: Poses
-    goal: Poses
-    eye: np.ndarray
-    target: np.ndarray
-    hidden: list[int]
-    moved: list[int]  # the drawn geometries of the objects the goal moves
-    robot: list[int]  # the drawn geometries of the robots that move (drawn at the goal configurations)
-    view: GraphView
-    roles: dict[str, str]  # state -> "start", "goal" or "start and goal"
-    graph_lines: list[str]
 
 
 class RerunRecorder(Observer):
@@ -67,12 +47,7 @@ class RerunRecorder(Observer):
         self._attempts: list[tuple] = []
         self._failures: list[tuple] = []
         self._blocked: deque = deque(maxlen=PAIRS_ANALYSED)  # (edge, q_from, q_to) of the last blocked paths
-        context = multiprocessing.get_context("fork")  # no pickled modules: it starts at once
-        self._events = context.Queue()  # put() returns at once: a feeder thread writes the pipe
-        self._process = context.Process(
-            target=write_recording, args=(self._events,), name="leafwise-recording", daemon=True
-        )
-        self._process.start()
+        self._process, self._events = take_writer()  # already importing rerun when the CLI started it
 
     # -- observer hooks ------------------------------------------------------------------------------------
     def on_start(self, problem) -> None:

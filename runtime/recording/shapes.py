@@ -1,33 +1,14 @@
-"""Rerun-free 3D data for the recording: colours, geometry names, the end-effector point and the camera."""
+"""Rerun-free 3D data for the recording: geometry names, the end-effector point and the camera."""
 
 from __future__ import annotations
-
-import colorsys
-import hashlib
 
 import numpy as np
 import pinocchio as pin
 
-TREE_VALUE = (0.85, 0.5)  # HSV value: the goal tree is drawn darker than the start tree
 AZIMUTHS = 12  # directions the camera may look from, around the vertical
 ELEVATION = 0.6  # the camera's height over its horizontal distance to the target
 DISTANCE = 2.0  # the camera's distance to the target over the robot's size
 SIGHT_RADIUS = 0.05  # [m] the line of sight's thickness when finding what hides the robot
-
-
-def hashed_color(
-    key: str, value: float = 0.85, saturation: float = 0.75, hues: tuple[float, float] = (0.0, 1.0)
-) -> tuple[int, int, int]:
-    """A colour that depends only on `key` (stable across runs and machines), its hue within `hues`."""
-    fraction = int.from_bytes(hashlib.sha1(key.encode("utf-8")).digest()[:4], "big") / 2**32
-    hue = hues[0] + (hues[1] - hues[0]) * fraction
-    return tuple(int(255 * c) for c in colorsys.hsv_to_rgb(hue, saturation, value))
-
-
-def leaf_color(state: str, leaf, tree_index: int) -> tuple[int, int, int]:
-    """The colour of a tree node: one per (state, leaf), darker in the goal tree, never red (the colour
-    of failures)."""
-    return hashed_color(f"{state}|{leaf!r}", TREE_VALUE[tree_index], hues=(0.1, 0.85))
 
 
 def geometry_names(scene) -> list[tuple[str, str, pin.GeometryObject]]:

@@ -5,39 +5,19 @@ the camera; the solution's poses and the gripper's trace."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 
-from .shapes import camera, end_effector, geometry_names, hashed_color
+from .colors import hashed_color
+from .messages import Drawn, Poses
+from .shapes import camera, end_effector, geometry_names
 
 MESH_FILES = (".stl", ".obj", ".glb", ".gltf")  # mesh files the Rerun viewer reads itself
 ROBOT_COLOR = (140, 148, 166, 255)
 OBJECT_COLOR = (235, 140, 40, 255)
 MOVED = 0.01  # [m] an object the goal moves further (or turns) is drawn at its goal and framed there
-
-
-@dataclass(frozen=True)
-class Drawn:
-    """One geometry to draw at `world/<model>/<name>`: `shape` is ("box", half sizes), ("cylinder",
-    length, radius), ("sphere", radius) or ("mesh", file, scale); `fixed` ones never move."""
-
-    model: str
-    name: str
-    kind: str  # robot | object | environment
-    shape: tuple
-    color: tuple[int, int, int, int]
-    fixed: bool
-
-
-@dataclass(frozen=True)
-class Poses:
-    """Placements of the drawn geometries: translations (n, 3) and quaternions (n, 4, x y z w)."""
-
-    translations: np.ndarray
-    quaternions: np.ndarray
 
 
 class World:

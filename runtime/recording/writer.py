@@ -12,9 +12,9 @@ import time
 
 import numpy as np
 
+from .colors import leaf_color
 from .graph_view import GraphCounts, graph_nodes
 from .layout import blueprint, log_series_styles
-from .shapes import leaf_color
 from .summary import cell, summary_markdown
 
 TREE_NAMES = ("start", "goal")

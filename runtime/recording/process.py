@@ -5,6 +5,7 @@ takes that process (`take_writer`), or forks its own. Light: nothing heavy is im
 from __future__ import annotations
 
 import multiprocessing
+import signal
 
 _started: tuple | None = None  # (process, its queue) started and not taken yet
 
@@ -31,6 +32,8 @@ def take_writer() -> tuple:
 
 
 def _run(events) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the planner's to handle: it discards us
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     from .writer import write_recording  # in the writer process: rerun, and no pinocchio
 
     write_recording(events)

@@ -7,7 +7,6 @@ or the colliding bodies where blocked paths stopped, the summary and the layout 
 from __future__ import annotations
 
 import queue
-import signal
 import time
 
 import numpy as np
@@ -31,10 +30,9 @@ PERIOD = 0.25  # [s] between two batches logged: the iterations since the last o
 
 
 def write_recording(events) -> None:
-    """The writer process: import rerun, then log the messages of `events` (a multiprocessing queue) from
-    "start" until "finish" (or nothing, when the recorder is discarded before the search starts)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the planner's to handle: it discards us
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    """The writer process (process.py's): import rerun, then log the messages of `events` (a
+    multiprocessing queue) from "start" until "finish" (or nothing, when the recorder is discarded before
+    the search starts)."""
     import rerun
 
     try:

@@ -76,6 +76,9 @@ def run(args) -> int:
         if recorder is not None:
             recorder.discard()
         raise
+    if recorder is not None and recorder.error:  # the plan is written, its recording is not
+        print(f"plan: warning: {recorder.error}; no recording written", file=sys.stderr)
+        rrd = None
     _say(args, _report(result, out, rrd))
     return EXIT_SOLVED if result.solved else EXIT_UNSOLVED
 

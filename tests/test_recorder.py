@@ -299,3 +299,17 @@ def test_the_summary_tells_the_search_in_tables_whose_rows_keep_their_columns(un
     assert "## Nodes per state" in text and "## Attempts per transition" in text and "not solved" in text
     rows = [line for line in text.splitlines() if line.startswith("| ur5.gripper grasps box.top | transfer")]
     assert rows and all(len(re.findall(r"(?<!\\)\|", row)) == 6 for row in rows), rows
+
+
+def test_a_failing_writer_costs_the_recording_not_the_plan(tmp_path, monkeypatch):
+    from leafwise.runtime.recording import process, writer
+
+    def fail(self, ending):
+        raise RuntimeError("a bug of the writer's")
+
+    monkeypatch.setattr(writer.Writer, "finish", fail)  # the writer process is forked with it
+    monkeypatch.setattr(process, "_started", None)
+    recorder = RerunRecorder(str(tmp_path / "run.rrd"))
+    result = ConstrainedRRT(problems.ur5_box_table(), problems.settings(seed=1), recorder).solve()
+    assert result.solved and recorder.error == "the recording's writer failed (exit code 1)"
+    assert list(tmp_path.iterdir()) == []

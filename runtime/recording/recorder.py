@@ -29,10 +29,6 @@ STOP_TIMEOUT = 120.0  # [s] the writer's time to finish the recording once the s
 PAIRS_ANALYSED = 60  # the last blocked paths whose colliding bodies a failed search's recording shows
 
 
-class RecordingError(RuntimeError):
-    """The writer process failed: no recording was written."""
-
-
 class RerunRecorder(Observer):
     """Records the scene, the goal, the graph, the trees, the failures, the metrics and the solution to
     `path` (written aside by the writer process, moved into place by `on_finish`)."""
@@ -42,6 +38,7 @@ class RerunRecorder(Observer):
         self.application_id = application_id
         self.task = task  # shown in the summary; the planner does not know the task's file
         self._file: PendingFile | None = None  # the recording is written aside, moved into place at the end
+        self.error: str | None = None  # why no recording was written, when its writer failed
         self._iteration = 0
         self._sent = [0, 0]  # per tree: the nodes already sent
         self._attempts: list[tuple] = []
@@ -145,19 +142,24 @@ class RerunRecorder(Observer):
 
     # -- the end -------------------------------------------------------------------------------------------
     def close(self) -> None:
-        """Wait for the writer and move the recording into place (safe to call twice)."""
+        """Wait for the writer and move the recording into place (safe to call twice). When the writer
+        failed, what it wrote is removed and `error` says so: the plan is worth more than its recording."""
         process, self._process = self._process, None
         if process is None:
             return
         process.join(STOP_TIMEOUT)
-        if process.is_alive() or process.exitcode != 0:
-            process.kill()
-            process.join()
+        code = process.exitcode
+        if code == 0:
             if self._file is not None:
-                self._file.discard()
-            raise RecordingError(f"the recording's writer failed (exit code {process.exitcode})")
+                self._file.commit()
+            return
+        process.kill()
+        process.join()
         if self._file is not None:
-            self._file.commit()
+            self._file.discard()
+        self.error = "the recording's writer " + (
+            f"took over {STOP_TIMEOUT:.0f} s to finish" if code is None else f"failed (exit code {code})"
+        )
 
     def discard(self) -> None:
         """Stop recording and remove the recording's temporary file (an interrupted or failed run leaves no

@@ -100,7 +100,7 @@ class RerunRecorder(Observer):
         ending = {
             "solved": solved,
             "iteration": iteration,
-            "result": result_lines(bool(result.solved), names, dict(result.stats)),
+            "result": result_lines(bool(result.solved), names, dict(result.stats), _cause(result)),
             "plan": plan,
             "solution": _solution_ids(self.problem.graph, result.segments) if solved else set(),
             "collisions": [] if solved else self._colliding_pairs(),
@@ -189,3 +189,9 @@ def _solution_ids(graph, segments) -> set[str]:
         if t is not None and t.target.name != state:
             ids |= {t.target.name, f"{state} -> {t.name}"}
     return ids
+
+
+def _cause(result) -> str | None:
+    """The failure report's first sentence, when the run has one."""
+    diagnosis = getattr(result, "diagnosis", None)
+    return diagnosis.get("cause") if diagnosis else None

@@ -29,9 +29,11 @@ def graph_lines(graph) -> list[str]:
     return lines
 
 
-def result_lines(solved: bool, segments: list[str], stats: dict) -> list[str]:
-    """`segments`: the plan's segments as their edges' names."""
-    lines = [f"**{'solved' if solved else 'not solved'}**, {len(segments)} segments", ""]
+def result_lines(solved: bool, segments: list[str], stats: dict, cause: str | None = None) -> list[str]:
+    """`segments`: the plan's segments as their edges' names; `cause`: an unsolved run's failure report's
+    first sentence (runtime/search/diagnosis.py)."""
+    head = f"**{'solved' if solved else 'not solved'}**, {len(segments)} segments"
+    lines = [head + (f". **Why:** {cause}" if cause else ""), ""]
     lines += ["## Statistics", "", "| statistic | value |", "|---|---|"] + [
         f"| {k} | {v:.4g} |" if isinstance(v, float) else f"| {k} | {cell(str(v))} |"
         for k, v in stats.items()

@@ -103,6 +103,7 @@ class Attempts:
         self.tallies: dict[tuple[int, str, str], Tally] = {}
         self.goal_tries = Tally("goal", "", "goal configuration", "goal")
         self.lookups = 0  # colliding pairs looked up so far
+        self.last_reason: str | None = None  # why the last extension failed, in words (the recorder's)
 
     def tally(self, tree: Tree, transition: Transition) -> Tally:
         key = (tree.index, transition.source.name, transition.name)
@@ -120,6 +121,7 @@ class Attempts:
     def projection_failed(self, tally: Tally, failure, step: int = 0) -> None:
         """A projection onto the target of the transition's edge `step` gave up, as `failure` says."""
         name = failure.constraint or failure.reason if failure is not None else "unknown"
+        self.last_reason = f"projection onto {name}"
         tally.projection[name] += 1
         tally.stage[(step, f"the projection onto {name} failed")] += 1
         if failure is not None and failure.residual is not None and np.isfinite(failure.residual):
@@ -132,6 +134,7 @@ class Attempts:
             tally.other["unknown"] += 1
             return
         reason, q, edge = stop
+        self.last_reason = f"path stopped ({reason})"
         if reason == "projection":
             tally.projection["the path constraints"] += 1
             tally.stage[(step, "the path left its constraints")] += 1
@@ -150,6 +153,7 @@ class Attempts:
     def collided(self, tally: Tally, pairs, step: int = 0) -> None:
         """A configuration along edge `step` collided: `pairs` the colliding pairs (the first is kept)."""
         pair = " / ".join(pairs[0]) if pairs else "an allowed contact deeper than its bound"
+        self.last_reason = f"{pair} collided"
         tally.blocked[pair] += 1
         tally.stage[(step, f"{pair} collided")] += 1
 

@@ -69,6 +69,7 @@ class Extender:
         self.counters["extensions"] += 1
         tally = self.attempts.tally(tree, transition)
         tally.attempts += 1
+        self.attempts.last_reason = None
         node = tree.nodes[near]
         q_prev, segments = node.q, []
         start = self.start(node.q, q_rand)
@@ -93,6 +94,7 @@ class Extender:
                 self.forest.observer.on_blocked(tree, edge, q_prev, q_target)
                 if k == 0 and len(configs) > 1 and self._stays_in_source(edge):  # partial progress
                     tally.partial += 1
+                    self.attempts.last_reason = "part way, inside the source leaf"
                     segment = self._in_leaf(edge, configs)
                     return self.forest.add(tree, near, configs[-1], edge.source, [segment])
                 self.counters["extension_failures"] += 1

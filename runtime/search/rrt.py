@@ -144,7 +144,9 @@ class ConstrainedRRT:
         reached = node is not None and node.state is transition.target
         crowd = self.forest.crowd(tree, node.leaf_id) if reached else 0
         self.policy.record(state_name, k, reached, crowd)
-        self.observer.on_attempt(tree, state_name, transition, reached, None)
+        self.observer.on_attempt(
+            tree, state_name, transition, reached, None if reached else self.attempts.last_reason
+        )
 
     def _grow_start(self, parent: int, segment: Segment) -> None:
         """What a failed join made inside a leaf of the start tree, kept as a node (see TreeJoiner)."""

@@ -16,11 +16,19 @@ def bind(data: GraphData, factory: ProjectorFactory, global_constraints=()) -> C
     """The runtime graph of `data`: states, edges and transitions with their constraints and grasps."""
     robot_wide = tuple(global_constraints)
 
+    made: dict[tuple, tuple] = {}  # states and edges repeat their key tuples: each bound once
+
     def constraints(keys) -> tuple:
-        return tuple(factory.constraint(k) for k in keys)
+        found = made.get(("keys", keys))
+        if found is None:
+            found = made[("keys", keys)] = tuple(factory.constraint(k) for k in keys)
+        return found
 
     def held(pairs) -> tuple:
-        return tuple(factory.grasp_record(g, h) for g, h in pairs)
+        found = made.get(("held", pairs))
+        if found is None:
+            found = made[("held", pairs)] = tuple(factory.grasp_record(g, h) for g, h in pairs)
+        return found
 
     states = tuple(
         State(

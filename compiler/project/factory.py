@@ -40,7 +40,11 @@ class ProjectorFactory:
         }
 
     def constraint(self, key: Key) -> Constraint:
-        """The constraint a graph state or edge names by `key`: `(kind, *names)`."""
+        """The constraint a graph state or edge names by `key`: `(kind, *names)` (made once: a graph of
+        thousands of states names each key hundreds of times)."""
+        found = self._cache.get(key)
+        if found is not None:
+            return found
         kind, *names = key
         return self._makers[kind](*names)
 
@@ -93,6 +97,9 @@ class ProjectorFactory:
         )
 
     def grasp_record(self, g: str, h: str) -> Grasp:
+        return self._once(("grasp record", g, h), lambda: self._grasp_record(g, h))
+
+    def _grasp_record(self, g: str, h: str) -> Grasp:
         gripper, handle = self.grippers[g], self.handles[h]
         handle_pose = pose_to_se3(handle.pose) * self._shift(h, handle.offset).inverse()
         return Grasp(

@@ -26,6 +26,9 @@ from .statistics import exploration_stats
 from .steering import Steering
 
 
+PREPARE_EDGES = 400  # a larger graph builds its constraint sets and broadphases lazily (see _prepare)
+
+
 class ConstrainedRRT:
     """Grows a tree from the start and one from the goal, per state, along transitions drawn by the policy."""
 
@@ -68,8 +71,12 @@ class ConstrainedRRT:
 
     def _prepare(self) -> None:
         """Build every edge's and state's constraint set and every broadphase before the search, as HPP's
-        graph initialize builds its solvers: solve() then times the search alone."""
+        graph initialize builds its solvers: solve() then times the search alone. A graph of more than
+        PREPARE_EDGES edges is left to build them when first used: most of a large graph is never visited
+        (Baxter with 10 boxes: 1711 edges, 4.7 s to prepare them all, 0.5 s for 30 iterations)."""
         graph = self.problem.graph
+        if len(graph.edges) > PREPARE_EDGES:
+            return
         for edge in graph.edges:
             for constraints in (edge.path_constraints, edge.target_constraints):
                 self.steer.constraint_set(constraints)

@@ -80,6 +80,15 @@ def test_a_kind_that_never_succeeds_takes_at_most_its_cap_and_none_falls_below_t
     assert p.sum() == pytest.approx(1.0)
 
 
+def test_a_transition_of_probability_0_is_never_drawn_not_even_by_the_floor():
+    graph = _graph(("transit", "transit", 0.5), ("left", "grasp", 0.5), ("right", "grasp", 0.0))
+    adaptive = AdaptiveProbabilities(graph)
+    attempts, _ = _simulate(adaptive, [0.9, 0.1, 0.9], draws=2000)
+    assert attempts[2] == 0
+    p = adaptive.probabilities("free")
+    assert p[2] == 0.0 and p.sum() == pytest.approx(1.0) and p.min() == 0.0
+
+
 def test_a_kind_alone_in_its_state_is_not_capped():
     adaptive = AdaptiveProbabilities(_graph(("left", "grasp", 0.5), ("right", "grasp", 0.5)))
     for _ in range(100):

@@ -8,7 +8,7 @@ import numpy as np
 
 from ..graph import ConstraintGraph
 
-FLOOR = 0.05  # [0, 1] share of the probability spread uniformly over a state's transitions
+FLOOR = 0.05  # [0, 1] share of the probability spread uniformly over a state's transitions (of weight > 0)
 KIND_MAX = 0.9  # [0, 1] most of a state's draws (before the floor) one kind of transition may take
 PSEUDO = 0.5  # rates are (hits + PSEUDO) / (tries + 2 PSEUDO), the Krichevsky-Trofimov estimate
 
@@ -74,7 +74,10 @@ class AdaptiveProbabilities:
         for (idx, weight, shares), scale in zip(kinds, scales, strict=True):
             for i, share in zip(idx, shares, strict=True):
                 p[i] = weight * scale * share
-        return np.array([(1.0 - FLOOR) * x + FLOOR / n for x in p])
+        drawn = [i for i in range(n) if prior[i] > 0]  # a transition of probability 0 is never drawn
+        return np.array(
+            [(1.0 - FLOOR) * x + (FLOOR / len(drawn) if prior[i] > 0 else 0.0) for i, x in enumerate(p)]
+        )
 
     def record(self, state: str, index: int, reached: bool, crowd: int) -> None:
         """One extension along transition `index` out of `state`; `crowd`: nodes already in the leaf reached."""

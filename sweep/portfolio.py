@@ -16,6 +16,7 @@ import time
 from dataclasses import dataclass
 
 from leafwise.errors import LeafwiseError
+from leafwise.runtime.processes import child_signals
 
 COMPILED: dict = {}  # spec path -> CompiledTask: a forked member plans on its parent's, compiled once
 
@@ -85,8 +86,9 @@ def run_local(members: list[Member]) -> Outcome:
     procs = [ctx.Process(target=_local_member, args=(m, results), daemon=True) for m in members]
     ended: list[dict] = []
     try:
-        for p in procs:
-            p.start()
+        with child_signals():
+            for p in procs:
+                p.start()
         while len(ended) < len(members):
             try:
                 r = results.get(timeout=0.5)

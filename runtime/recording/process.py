@@ -7,6 +7,8 @@ from __future__ import annotations
 import multiprocessing
 import signal
 
+from ..processes import child_signals
+
 _started: tuple | None = None  # (process, its queue) started and not taken yet
 
 
@@ -19,7 +21,8 @@ def start_writer() -> None:
         context = multiprocessing.get_context("fork")  # no pickled modules: it starts at once
         events = context.Queue()  # put() returns at once: a feeder thread writes the pipe
         process = context.Process(target=_run, args=(events,), name="leafwise-recording", daemon=True)
-        process.start()
+        with child_signals():
+            process.start()
         _started = (process, events)
 
 

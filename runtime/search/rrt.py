@@ -25,7 +25,6 @@ from .solution import solution
 from .statistics import exploration_stats
 from .steering import Steering
 
-
 PREPARE_EDGES = 400  # a larger graph builds its constraint sets and broadphases lazily (see _prepare)
 
 

@@ -24,6 +24,7 @@ from ..graph import ConstraintGraph
 from .crossing import shortcut_boundaries
 from .leaf_connect import leaf_connect
 from .problem import PlannerSettings, Problem
+from .regrasp import move_chain
 from .roadmap import Segment
 from .shortcut import shortcut
 from .steering import Steering
@@ -127,8 +128,14 @@ class Optimizer:
                 tried.add((p, r, len(segments)))
                 motion = self._connect(loop, q_p, places[r][0])
                 if motion is None:
-                    self.counts["detours_kept"] += 1
-                    continue
+                    shorter = self._regrasp(segments, places, p, r)
+                    if shorter is None:
+                        self.counts["detours_kept"] += 1
+                        continue
+                    segments = shorter
+                    self.counts["detours_removed"] += 1
+                    replaced = True
+                    break
                 segments = segments[:p] + [Segment(loop, motion)] + segments[r:]
                 self.counts["detours_removed"] += 1
                 replaced = True
@@ -137,13 +144,40 @@ class Optimizer:
                 p += 1
         return segments
 
+    def _regrasp(self, segments: list[Segment], places: list[tuple], p: int, r: int) -> list[Segment] | None:
+        """Where the plan is at p and r in one state but the leaf does not connect them (another branch of
+        the arm's inverse kinematics), the chain of waypoint segments into r moved back to the leaf of the
+        last place a <= p in the chain's source state: segments a..r become a loop motion to the moved
+        chain, the chain, and a loop motion to r."""
+        b = r
+        while b > p and segments[b - 1].edge.source.waypoint:
+            b -= 1  # b: where the chain into r starts
+        b -= 1
+        if b <= p or places[b][1].waypoint or segments[b].edge.source is not places[b][1]:
+            return None
+        a = next((i for i in range(p, -1, -1) if places[i][1] is places[b][1]), None)
+        loop_a, loop_r = self.graph.loop_edge(places[b][1]), self.graph.loop_edge(places[r][1])
+        if a is None or loop_a is None or loop_r is None:
+            return None
+        chain = move_chain(self.steer, segments[b:r], places[a][0], self._along)
+        if chain is None:
+            return None
+        before = self._connect(loop_a, places[a][0], chain[0].configurations[0])
+        after = None if before is None else self._connect(loop_r, chain[-1].configurations[-1], places[r][0])
+        if after is None:
+            return None
+        return segments[:a] + [Segment(loop_a, before), *chain, Segment(loop_r, after)] + segments[r:]
+
+    def _along(self, edge, rhs, qa: np.ndarray, qb: np.ndarray) -> np.ndarray | None:
+        step, weights = self.settings.step, self.problem.weights
+        return leaf_connect(self.steer, edge, rhs, qa, qb, self.rng, ATTEMPTS, step, weights, self.more)
+
     def _connect(self, loop, qa: np.ndarray, qb: np.ndarray) -> np.ndarray | None:
         cs = self.steer.constraint_set(loop.path_constraints)
         rhs = cs.rhs_from(qa)
         if not cs.satisfied(qb, rhs):
             return None  # the same leaf to the key's rounding, not to the solver's tolerance
-        step, weights = self.settings.step, self.problem.weights
-        return leaf_connect(self.steer, loop, rhs, qa, qb, self.rng, ATTEMPTS, step, weights, self.more)
+        return self._along(loop, rhs, qa, qb)
 
 
 def optimize(

@@ -71,3 +71,16 @@ def test_a_negative_optimize_budget_is_a_usage_error(capsys):
     assert main([str(DOOR), "--optimize", "-1", "--no-rrd"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("leafwise: error: --optimize must be 0 or more") and "Traceback" not in err
+
+
+def test_a_regrasp_to_another_ik_branch_is_replaced_by_the_second_grasp_alone():
+    """UR5 door seed 10: the search grasps the handle, turns the door 0.31 rad, lets go and grasps it again
+    with the wrist turned by pi: the two visits of the holding leaf do not connect inside it, so the second
+    grasp is moved back to the closed door and replaces the first cycle."""
+    compiled = _compiled().with_settings(seed=10, optimize=60.0)
+    result = ConstrainedRRT(compiled.problem, compiled.settings).solve()
+    stats = result.stats["optimize"]
+    assert (stats["grasps_before"], stats["grasps_after"]) == (2, 1) == (2, grasp_changes(result.segments)[0])
+    data = plan_to_json(compiled.problem, result, str(DOOR), compiled.resolved.text, 10)
+    report = verify_plan(data, compiled.problem)
+    assert report.ok, report.problems

@@ -10,7 +10,7 @@
 The budget is counted in attempts (ATTEMPTS extensions per detour, CROSSINGS tries per boundary), drawn from
 the planner's seeded generator, so the same spec and seed give the same plan; `cap` [s] (`--optimize`, CAP
 by default) is a safety cap on the wall time only: when it binds the plan depends on the machine's speed,
-which a default tied to the planning time would make the rule (the attempts take 0.05-0.5 s on the specs)."""
+which a default tied to the planning time would make the rule (docs/executable-plans.md)."""
 
 from __future__ import annotations
 

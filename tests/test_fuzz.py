@@ -9,7 +9,8 @@ the URDFs, byte and JSON mutations of a plan file (`plan verify`).
 The default run tries SHORT examples per generator, derandomized (a few hundred in all, under 30 s). The
 long run is `pytest -m fuzz tests/test_fuzz.py` with LEAFWISE_FUZZ_EXAMPLES (per generator, default
 20 000): it records every failing input by kind instead of stopping at the first, writes them and the
-counts to LEAFWISE_FUZZ_LOG (a folder, default ./fuzz-findings) and fails if there is any.
+counts to LEAFWISE_FUZZ_LOG (a folder, default ./fuzz-findings; every SAVE_EVERY cases, so a run stopped
+early keeps them) and fails if there is any.
 """
 
 from __future__ import annotations
@@ -34,6 +35,7 @@ from leafwise.cli.main import main
 
 SHORT = 40  # examples per generator in the default run
 CASE_SECONDS = 10  # a case that takes longer is a hang
+SAVE_EVERY = 500  # the long run writes its counts this often
 LOCATED = re.compile(r"^\S+:\d+:\d+: error: \S")
 PROFILES = [pytest.param("short", id="short"), pytest.param("long", id="long", marks=pytest.mark.fuzz)]
 
@@ -133,6 +135,8 @@ def fuzz(name: str, profile: str, strategy, check) -> None:
     @given(strategy)
     def run(case):
         findings.tried += 1
+        if long and findings.tried % SAVE_EVERY == 0:  # a run stopped early keeps its counts
+            findings.save()
         try:
             found = check(case)
         except Exception as err:  # a traceback, or a Hang

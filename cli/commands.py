@@ -1,13 +1,14 @@
-"""The subcommands of `plan` that plan, compile or verify one task: run (the default), check, graph, verify;
-each calls the compiler and the runtime and prints what they found."""
+"""The subcommands of `plan` that plan, compile or verify one task: run (the default), check, graph, verify,
+export; each calls the compiler and the runtime and prints what they found."""
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
 from leafwise.compiler.compile import compile_task
-from leafwise.errors import PlanFileError, UsageError
+from leafwise.errors import LeafwiseError, PlanFileError, UsageError
 
 from .graph_view import render_dot, render_text
 from .progress import Progress
@@ -16,6 +17,7 @@ from .usage import (
     EXIT_UNSOLVED,
     distinct_outputs,
     input_file,
+    output_folder,
     output_path,
     positive_seconds,
     spec_path,
@@ -46,6 +48,12 @@ def run(args) -> int:
         raise UsageError(
             f"--seed must be 0 or more, not {args.seed}", None, "seeds are 0 or more, e.g. --seed 1"
         )
+    if args.optimize is not None and not (math.isfinite(args.optimize) and args.optimize >= 0):
+        raise UsageError(
+            f"--optimize must be 0 or more seconds, not {args.optimize:g}",
+            None,
+            "e.g. --optimize 1, or 0: off",
+        )
     out = output_path("--out", args.out or _default_out(spec), spec, f"{spec.stem}.plan.json")
     rrd = None
     if not args.no_rrd:
@@ -53,19 +61,23 @@ def run(args) -> int:
             "--rrd", args.rrd or out.with_suffix("").with_suffix(".rrd"), spec, f"{spec.stem}.rrd"
         )
     distinct_outputs(spec, [("--out", out), ("--rrd" if args.rrd else "the recording", rrd)])
-    compiled = compile_task(str(spec), visuals=not args.no_rrd).with_settings(
-        seed=args.seed,
-        time_limit=args.time_limit,
-        max_iterations=args.iterations,
-        adaptive=True if args.adaptive else None,
-    )
+    if args.portfolio is not None or args.cluster:
+        return _run_portfolio(args, spec, out)
     recorder = None
-    if rrd is not None:
+    if rrd is not None:  # made first: its writer process imports rerun while the task compiles
         from leafwise.runtime.recording.recorder import RerunRecorder
 
         recorder = RerunRecorder(str(rrd), task=args.spec)
     progress = Progress() if sys.stderr.isatty() and not args.quiet else None
     try:
+        # no visual meshes: the recording draws the collision geometry (the files, read by the viewer)
+        compiled = compile_task(str(spec), visuals=False).with_settings(
+            seed=args.seed,
+            time_limit=args.time_limit,
+            max_iterations=args.iterations,
+            adaptive=True if args.adaptive else None,
+            optimize=args.optimize,
+        )
         result = plan(compiled, Observers(recorder, progress))
         data = plan_to_json(
             compiled.problem, result, args.spec, compiled.resolved.text, compiled.settings.seed
@@ -79,6 +91,59 @@ def run(args) -> int:
     return EXIT_SOLVED if result.solved else EXIT_UNSOLVED
 
 
+def _run_portfolio(args, spec: Path, out: Path) -> int:
+    """`plan SPEC --portfolio K [--cluster ADDRESS]`: K seeds at once, the first verified plan written."""
+    from leafwise.runtime.plan.writer import write_plan
+    from leafwise.sweep.portfolio import portfolio, record
+
+    k = args.portfolio if args.portfolio is not None else 1
+    if args.cluster is not None and "://" not in args.cluster:
+        raise UsageError(
+            f"--cluster wants a scheduler address, not {args.cluster!r}",
+            None,
+            "e.g. --cluster tcp://127.0.0.1:8786",
+        )
+    if not 1 <= k <= 64:
+        raise UsageError(
+            f"--portfolio must be from 1 to 64, not {k}", None, "e.g. --portfolio 2 (one per core)"
+        )
+    if args.rrd:
+        raise UsageError(
+            "--rrd cannot be given with --portfolio: the members plan without recording",
+            None,
+            "record the winner afterwards with `plan SPEC --seed <its seed>`",
+        )
+    compiled = compile_task(str(spec), visuals=False)  # a mistake in the task is the user's: said once, here
+    first = args.seed if args.seed is not None else compiled.settings.seed
+    settings = {
+        "time_limit": args.time_limit,
+        "max_iterations": args.iterations,
+        "adaptive": True if args.adaptive else None,
+        "optimize": args.optimize,
+    }
+    outcome = portfolio(str(spec), k, first, settings, args.cluster, compiled)
+    if not outcome.results or all("data" not in r for r in outcome.results):
+        errors = (
+            "; ".join(sorted({r.get("error", "no result") for r in outcome.results})) or "no member ended"
+        )
+        raise LeafwiseError(f"the portfolio's members failed: {errors}")
+    chosen = outcome.winner or min((r for r in outcome.results if "data" in r), key=lambda r: r["index"])
+    data = chosen["data"]
+    data["stats"]["portfolio"] = record(outcome)
+    write_plan(out, data)
+    w = outcome.winner
+    if w is not None:
+        _say(
+            args,
+            f"solved by member {w['index'] + 1} of {k} (seed {w['seed']}) in {w['planning_time_s']:.2f} s "
+            f"of planning, {outcome.wall_s:.2f} s of wall time\n  plan it again: plan {args.spec} --seed "
+            f"{w['seed']}\nplan: {out}",
+        )
+        return EXIT_SOLVED
+    _say(args, f"no member of the portfolio ({k} seeds from {first}) found a verified plan\nplan: {out}")
+    return EXIT_UNSOLVED
+
+
 def _report(result, out: Path, rrd: Path | None) -> str:
     s = result.stats
     head = (
@@ -87,16 +152,54 @@ def _report(result, out: Path, rrd: Path | None) -> str:
         else f"no plan found within the budget ({s['planning_time_s']:.1f} s)"
     )
     lines = [f"{head}: {s['iterations']} iterations, {s['nodes']} nodes, {s['leaves']} leaves explored"]
-    lines += [f"  {n:6d} nodes in {state}" for state, n in s["nodes_per_state"].items()]
+    if result.diagnosis is not None:
+        lines.insert(0, f"why: {result.diagnosis['cause']}")
+        lines += _explored(result.diagnosis)
+    else:
+        lines += [f"  {n:6d} nodes in {state}" for state, n in s["nodes_per_state"].items()]
     if result.solved:
         lines.append(
             f"  {len(result.segments)} segments, "
             f"{sum(len(seg.configurations) for seg in result.segments)} configurations"
         )
+    if result.solved and "optimize" in s:
+        o = s["optimize"]
+        lines.append(
+            f"  optimised in {s['optimize_time_s']:.2f} s: grasps {o['grasps_before']} -> {o['grasps_after']}, "
+            f"releases {o['releases_before']} -> {o['releases_after']}"
+        )
+    if result.solved:
+        lines.append(f"  execution {s['execution_time_s']:.1f} s (TOPP-RA, stopping at every segment's end)")
     lines.append(f"plan: {out}")
     if rrd is not None:
         lines.append(f"recording: {rrd}")
     return "\n".join(lines)
+
+
+def _explored(diagnosis: dict, shown: int = 6) -> list[str]:
+    """The failure report's tables: nodes and leaves per state and tree, the transitions tried most."""
+    lines = ["  nodes (leaves) per state: start tree | goal tree"]
+    for state, trees in diagnosis["states"].items():
+        start, goal = trees["start"], trees["goal"]
+        lines.append(
+            f"  {start['nodes']:6d} ({start['leaves']}) | {goal['nodes']:6d} ({goal['leaves']})  {state}"
+        )
+    for state in diagnosis["unreached"]:
+        lines.append(f"       - | -       {state}  (never reached)")
+    lines.append("  transitions tried most: tree, state, transition: reached / tried")
+    for t in diagnosis["transitions"][:shown]:
+        failures = {
+            **{k: v["times"] for k, v in t["projection_failed"].items()},
+            **t["blocked_by"],
+            **t["other"],
+        }
+        worst = max(failures.items(), key=lambda kv: kv[1], default=None)
+        why = f"; mostly {worst[0]} ({worst[1]})" if worst else ""
+        lines.append(
+            f"    {t['tree']}, {t['state']}, {t['transition']}: {t['reached']} / {t['attempts']}"
+            f" (+{t['partial']} part way){why}"
+        )
+    return lines
 
 
 def check(args) -> int:
@@ -106,7 +209,26 @@ def check(args) -> int:
         f"{args.spec}: ok: {len(g.main_states())} states ({len(g.states)} with waypoints), "
         f"{len(g.edges)} edges, {compiled.problem.scene.model.nq} configuration variables"
     )
-    return EXIT_SOLVED
+    if not getattr(args, "feasibility", False):
+        return EXIT_SOLVED
+    from leafwise.runtime.search.feasibility import check_feasibility
+
+    found = check_feasibility(compiled.problem, seed=compiled.settings.seed)
+    goal = found.goal
+    print(f"goal configurations: {goal.reached} of {goal.attempts} tries" + _mostly(goal))
+    print("transitions (from the start's leaf, and from goal configurations): worked / tried")
+    for t in found.transitions:
+        print(f"  {t.tree}, {t.state}, {t.transition}: {t.reached} / {t.attempts}" + _mostly(t))
+    cause = found.cause()
+    if cause is None:
+        return EXIT_SOLVED
+    print(f"likely infeasible: {cause}")
+    return EXIT_UNSOLVED
+
+
+def _mostly(tally) -> str:
+    why = tally.dominant() if tally.reached < tally.attempts else None
+    return f"; {why}" if why else ""
 
 
 def graph(args) -> int:
@@ -114,11 +236,25 @@ def graph(args) -> int:
     dot = output_path("--dot", args.dot, spec, f"{spec.stem}.dot") if args.dot else None
     compiled = compile_task(str(spec))
     print(render_text(compiled.graph), end="")
+    print(_pruned(compiled.pruned))
     if dot is not None:
         from leafwise.runtime.atomic import write_text_atomic
 
         write_text_atomic(dot, render_dot(compiled.graph))
     return EXIT_SOLVED
+
+
+def _pruned(pruned) -> str:
+    """What pruning removed: states and transitions on no start-to-goal path."""
+    (m0, s0, e0, t0), (m1, s1, e1, t1) = pruned.before, pruned.after
+    if not pruned.removed:
+        return (
+            f"pruned: nothing; all {m0} states and {t0} transitions lie on a path from the start to the goal"
+        )
+    return (
+        f"pruned: states on no path from the start to the goal: {m0} -> {m1} states ({s0} -> {s1} with "
+        f"waypoints), {t0} -> {t1} transitions, {e0} -> {e1} edges"
+    )
 
 
 def _task_of(args, data: dict) -> Path:
@@ -168,3 +304,23 @@ def verify(args) -> int:
     for p in report.problems:
         print(f"  {p}", file=sys.stderr)
     return EXIT_UNSOLVED
+
+
+def export(args) -> int:
+    from leafwise.runtime.plan.export import export as write_trajectories
+    from leafwise.runtime.plan.reader import read_plan
+
+    path = input_file(args.plan, "a plan file", "give a plan file written by `plan SPEC`")
+    stem = path.name.removesuffix(".json").removesuffix(".plan")
+    out = Path(args.out) if args.out else path.parent
+    if out.suffix == f".{args.format}":
+        out = output_path("--out", out, path, f"{stem}.{args.format}")
+    else:
+        out = output_folder("--out", out, "trajectories/")
+    data = read_plan(path)
+    if not data.get("solved"):
+        print(f"{args.plan}: the plan is unsolved: it holds no trajectory to export", file=sys.stderr)
+        return EXIT_UNSOLVED
+    for written in write_trajectories(data, args.plan, args.format, out, stem):
+        _say(args, f"trajectory: {written}")
+    return EXIT_SOLVED

@@ -18,7 +18,7 @@ from leafwise.errors import LeafwiseError, UsageError, UserError
 from . import sweep
 from .usage import EXIT_USAGE, Terminated, interrupted_exit
 
-SUBCOMMANDS = ("run", "check", "graph", "verify", "sweep")
+SUBCOMMANDS = ("run", "check", "graph", "verify", "export", "sweep")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -60,9 +60,29 @@ def _parser() -> _Parser:
     run.add_argument("--time-limit", type=float, metavar="SECONDS", help="planning time limit")
     run.add_argument("--iterations", type=int, help="iteration limit")
     run.add_argument("--adaptive", action="store_true", help="learn transition probabilities while searching")
+    run.add_argument(
+        "--optimize",
+        type=float,
+        metavar="SECONDS",
+        help="wall-time cap on shortening the plan (default 1; 0: off)",
+    )
+    run.add_argument(
+        "--portfolio",
+        type=int,
+        metavar="K",
+        help="plan K seeds at once (the spec's seed and the next K-1); the first verified plan wins",
+    )
+    run.add_argument(
+        "--cluster", metavar="tcp://HOST:PORT", help="run the portfolio's members on a Dask cluster"
+    )
     run.add_argument("--quiet", action="store_true", help="print nothing but errors")
     check = sub.add_parser("check", help="compile only: report the graph's size")
     check.add_argument("spec")
+    check.add_argument(
+        "--feasibility",
+        action="store_true",
+        help="also try each transition out of the start and into the goal a few times and report what fails",
+    )
     graph = sub.add_parser("graph", help="print the constraint graph's states and edges")
     graph.add_argument("spec")
     graph.add_argument("--dot", help="also write the graph in Graphviz DOT to this file")
@@ -70,6 +90,13 @@ def _parser() -> _Parser:
     verify.add_argument("plan")
     verify.add_argument("--task", help="the .task file (default: the one the plan names)")
     verify.add_argument("--quiet", action="store_true")
+    export = sub.add_parser("export", help="write a plan's trajectories, one per robot, for a controller")
+    export.add_argument("plan")
+    export.add_argument("--format", choices=("csv", "jsonl"), default="csv", help="default: csv")
+    export.add_argument(
+        "--out", help="a folder (one file per robot) or a .csv/.jsonl file (default: the plan's)"
+    )
+    export.add_argument("--quiet", action="store_true")
     sweep.add_parser(sub)
     p.subcommands = sub
     return p
@@ -98,7 +125,7 @@ def _args(argv: list[str]) -> argparse.Namespace:
             "nothing to do",
             None,
             "usage: plan SPEC.task [--seed N] [--out PLAN] "
-            "[--rrd REC] [--time-limit S] [--quiet]; or plan check|graph|verify|sweep ...",
+            "[--rrd REC] [--time-limit S] [--quiet]; or plan check|graph|verify|export|sweep ...",
         )
     return args
 

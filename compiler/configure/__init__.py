@@ -13,6 +13,7 @@ from leafwise.errors import ModelFileError
 from leafwise.runtime.model.scene import Scene
 
 from ..errors import CompileError, model_file_error
+from ..resolve.joints import prismatic
 from ..resolve.resolved import ResolvedTask
 from .configurations import Configurations
 from .workspace import bounds
@@ -38,6 +39,7 @@ def configure(resolved: ResolvedTask, visuals: bool = True) -> Configured:
     at_goal = q.copy()
     c.set(at_goal, resolved.goal.sets)
     limits = bounds(kinematics, q, at_goal, resolved.surfaces)
+    limits.update(_joint_bounds(kinematics, resolved, q))
     for rest in resolved.start.rests:
         c.rest(q, rest)
     template = q.copy()
@@ -45,6 +47,10 @@ def configure(resolved: ResolvedTask, visuals: bool = True) -> Configured:
     for rest in resolved.goal.rests:
         c.rest(template, rest)
     free = c.free(touched)
+    for _, handle in resolved.goal_grasps:  # a held object's pose at the goal is the grasp's: left free
+        obj = handle.split(".", 1)[0]
+        if obj in resolved.resting:
+            free[c.coordinates(f"{obj}/root_joint")] = True
     c.keep_locked(free, resolved.locks, template, q, resolved.goal.sets)
     try:
         scene = Scene(resolved.models, resolved.package_dirs, resolved.frames, visuals, bounds=limits)
@@ -53,3 +59,23 @@ def configure(resolved: ResolvedTask, visuals: bool = True) -> Configured:
     except (ValueError, RuntimeError) as err:
         raise CompileError(f"cannot load the scene's models: {err}", resolved.scene_span) from err
     return Configured(scene, q, template, free)
+
+
+def _joint_bounds(kinematics: Scene, resolved: ResolvedTask, q: np.ndarray) -> dict:
+    """The task's joint bounds as the Scene takes them; the start must lie inside them (a joint the scene
+    gives no value starts at its neutral value, which the bounds may exclude)."""
+    out = {}
+    for joint, bound in resolved.joint_bounds.items():
+        j = kinematics.model.joints[kinematics.joint_id(joint)]
+        iq = j.idx_q
+        if not bound.lower - 1e-9 <= q[iq] <= bound.upper + 1e-9:
+            written = joint.replace("/", ".", 1)
+            angle = not prismatic(j)
+            value = f"{np.degrees(q[iq]):.4g} deg" if angle else f"{q[iq]:.4g} m"
+            raise CompileError(
+                f"the start puts {written} at {value}, outside the bounds this statement gives it",
+                bound.span,
+                f"give {written} a value inside its bounds in the scene (`{written} = ...`)",
+            )
+        out[joint] = (np.array([bound.lower]), np.array([bound.upper]))
+    return out

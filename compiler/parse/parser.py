@@ -113,6 +113,20 @@ class _ToSyntax(Values):
     def locked(self, meta, children) -> st.Locked:
         return st.Locked(self._name(children[0], wildcard=True), self._span(meta))
 
+    def holding(self, meta, children) -> st.Holding:
+        return st.Holding(self._name(children[0]), self._name(children[1]), self._span(meta))
+
+    def bounded(self, meta, children) -> st.Bounded:
+        lower, upper = self._numbers(children[1], JOINT_UNITS, "joint", "lower, upper")
+        kinds = {"angle" if str(q.unit) in ANGLE_UNITS else "length" for q in children[1].items if q.unit}
+        if len(kinds) > 1:
+            raise self._error(
+                "the two bounds of a joint are in units of different kinds",
+                children[1].span,
+                "write both as angles (deg, rad) for a revolute joint, or both as lengths (m, cm, mm)",
+            )
+        return st.Bounded(self._name(children[0]), lower, upper, self._span(meta), next(iter(kinds), None))
+
     # -- grasps, probabilities, planner --
 
     def allow(self, meta, children) -> st.GraspRule:
@@ -169,7 +183,17 @@ class _ToSyntax(Values):
 
     # -- sections and the file --
 
+    def import_item(self, meta, children) -> tuple:
+        token, alias = children[0], (children[1] if len(children) > 1 else None)
+        if alias is not None and "." in alias:
+            raise self._error(
+                f"a model's name cannot hold a '.': {alias}", self._span(alias), "write e.g. `as box_b`"
+            )
+        return token, (self._name(alias) if alias is not None else None)
+
     def imports(self, meta, children) -> list[st.Import]:
+        aliases = {id(token): alias for token, alias in children}
+        children = [token for token, _ in children]
         for token in children:
             if not _unquote(token).strip():
                 raise self._error(
@@ -179,7 +203,7 @@ class _ToSyntax(Values):
                 raise self._error(
                     "an import path cannot hold a NUL character", self._span(token), "retype the path"
                 )
-        return [st.Import(_unquote(token), self._span(token)) for token in children]
+        return [st.Import(_unquote(token), self._span(token), aliases[id(token)]) for token in children]
 
     def __default__(self, data, children, meta):
         """A block (its rule is named by its keyword, one of `BLOCKS`): keyword, statements and span."""

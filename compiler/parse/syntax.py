@@ -42,6 +42,7 @@ class Pose:
 class Import:
     path: str  # as written, relative to the .task file
     span: Span
+    alias: Name | None = None  # `as box_b`: the model's name instead of the file's `name:`
 
 
 @dataclass(frozen=True)
@@ -92,7 +93,28 @@ class Locked:
     span: Span
 
 
-SceneItem = Placed | OnSurface | JointValue | RobotConfig | Locked
+@dataclass(frozen=True)
+class Bounded:
+    """`<robot>.<joint> in (lower, upper)`: the joint stays within [lower, upper] (rad or m) all through the
+    task, inside its URDF limits; `kind`: "angle" or "length" as the units say, None when bare."""
+
+    joint: Name
+    lower: Number
+    upper: Number
+    span: Span
+    kind: str | None = None
+
+
+@dataclass(frozen=True)
+class Holding:
+    """`<robot>.<gripper> grasps <object>.<handle>` in the goal: the task ends with the handle held."""
+
+    gripper: Name
+    handle: Name
+    span: Span
+
+
+SceneItem = Placed | OnSurface | JointValue | RobotConfig | Locked | Bounded | Holding
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ from ..language import GOAL, SCENE
 from ..parse import syntax as st
 from .blocks import Blocks, of
 from .catalogue import catalogue
+from .holds import goal_grasps
 from .imports import frame_specs, load_imports, model_specs
 from .models import Models
 from .placements import root_placements
@@ -30,11 +31,22 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
     blocks = Blocks(models, cat, task.text)
     blocks.rests.surfaces(of(task.scene, st.OnSurface), of(task.goal, st.OnSurface), scene_span)
     allowed = grasp_rules(task.rules, cat, task.imports[0].span if task.imports else None)
+    joint_bounds = blocks.joints.bounds(of(task.scene, st.Bounded), of(task.goal, st.Bounded))
     start = blocks.scene(task.scene)
     _check_goal(task)
     goal = blocks.goal(task.goal)
     locks = blocks.joints.locks(of(task.scene, st.Locked), of(task.goal, st.Locked))
     start_rests = {r.object: r.surface for r in start.rests}
+    held = goal_grasps(
+        of(task.scene, st.Holding),
+        of(task.goal, st.Holding),
+        of(task.goal, st.OnSurface),
+        cat,
+        allowed,
+        task.text,
+    )
+    held_objects = {cat.handles[h] for _, h in held}
+    goal_rests = {**start_rests, **{r.object: r.surface for r in goal.rests}}
     kinds, edges = weights(task.probabilities)
     return ResolvedTask(
         task.path,
@@ -48,13 +60,15 @@ def resolve(task: st.TaskFile) -> ResolvedTask:
         start,
         goal,
         start_rests,
-        {**start_rests, **{r.object: r.surface for r in goal.rests}},
+        {o: s for o, s in goal_rests.items() if o not in held_objects},
         locks,
         robot_wide(models),
         allowed,
         kinds,
         edges,
         task.section(SCENE),
+        joint_bounds,
+        held,
     )
 
 

@@ -22,6 +22,7 @@ class Surface:
     link: str  # prefixed
     frame: str
     polygon: tuple[tuple[float, float], ...]  # vertices in the frame's xy plane [m]
+    span: Span | None = field(default=None, compare=False)  # its `link:` in the affordance file
 
 
 @dataclass(frozen=True)
@@ -70,6 +71,15 @@ class Lock:
 
 
 @dataclass(frozen=True)
+class JointBound:
+    """A `<robot>.<joint> in (lower, upper)` statement: the joint's range for the task [rad or m]."""
+
+    lower: float
+    upper: float
+    span: Span
+
+
+@dataclass(frozen=True)
 class RobotWide:
     """A robot's `constraints:` entry with its frames found: `frame` relative to `relative_to` (None: the
     world) on `rows` (`pose`), or the robot's centre of mass below `root_joint` (`com`)."""
@@ -97,7 +107,8 @@ class ResolvedTask:
     frames for grippers, handles and surfaces), `affordances` what each model offers (robots, then objects,
     then environments); `resting` the surfaces each free-flying object may rest on (the scene's first, then
     the goal's); `start` and `goal` the statements that make the two configurations; `locks` the joints the
-    task locks; `allowed` the (gripper, handle) pairs the grasp rules allow; the written weights."""
+    task locks; `allowed` the (gripper, handle) pairs the grasp rules allow; the written weights; the
+    joints' bounds; `goal_grasps` the pairs held at the goal (`goal_rests` then leaves their objects out)."""
 
     path: str
     text: str
@@ -117,3 +128,5 @@ class ResolvedTask:
     kind_weights: dict[str, Weight] = field(default_factory=dict)
     edge_weights: dict[str, Weight] = field(default_factory=dict)
     scene_span: Span | None = None  # the scene block, for a model that fails to load
+    joint_bounds: dict[str, JointBound] = field(default_factory=dict)  # prefixed joint -> its task range
+    goal_grasps: tuple[tuple[str, str], ...] = ()  # (gripper, handle) the goal holds, in gripper order

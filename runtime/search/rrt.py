@@ -11,6 +11,7 @@ import numpy as np
 from ..graph import Transition
 from ..model.collision import CollisionChecker
 from ..model.sampling import sample_configuration
+from .diagnosis import Attempts, diagnose
 from .extension import Extender, ProjectionStart
 from .forest import Forest
 from .joining import TreeJoiner
@@ -48,7 +49,10 @@ class ConstrainedRRT:
         }
         self.joiner = TreeJoiner(problem.graph, self.steer, self.trees, self.counters, self._grow_start)
         start = ProjectionStart(problem.scene)
-        self.extender = Extender(problem.graph, settings.step, self.steer, start, self.forest, self.counters)
+        self.attempts = Attempts(self.checker)
+        self.extender = Extender(
+            problem.graph, settings.step, self.steer, start, self.forest, self.counters, self.attempts
+        )
         self.goal_roots = GoalRoots(
             problem.goal,
             settings.goal_samples,
@@ -58,6 +62,7 @@ class ConstrainedRRT:
             start,
             self.forest,
             self.joiner,
+            self.attempts,
         )
         self._prepare()
 
@@ -89,11 +94,13 @@ class ConstrainedRRT:
             found = self._one_step(iteration) or self.goal_roots.more(iteration)
             self.observer.on_iteration(iteration, self.trees)
         planning_time = time.perf_counter() - t0
-        segments = []
+        segments, found_stats = [], {}
         if found:
-            graph, iterations = self.problem.graph, self.settings.shortcut_iterations
-            segments = solution(self.trees, graph, found, self.steer, self.rng, iterations)
+            segments, found_stats = solution(
+                self.trees, self.problem, found, self.steer, self.rng, self.settings
+            )
         stats = exploration_stats(self.trees)
+        stats.update(found_stats)
         stats.update(self.policy.stats())
         stats.update(
             self.counters,
@@ -102,7 +109,8 @@ class ConstrainedRRT:
             total_time_s=time.perf_counter() - t0,
             collision_checks=self.checker.checks,
         )
-        result = PlanResult(found is not None, segments, stats, self.trees)
+        diagnosis = None if found else diagnose(self.problem, self.trees, self.attempts, self.steer)
+        result = PlanResult(found is not None, segments, stats, self.trees, diagnosis)
         self.observer.on_finish(result)
         return result
 
@@ -136,6 +144,7 @@ class ConstrainedRRT:
         reached = node is not None and node.state is transition.target
         crowd = self.forest.crowd(tree, node.leaf_id) if reached else 0
         self.policy.record(state_name, k, reached, crowd)
+        self.observer.on_attempt(tree, state_name, transition, reached, None)
 
     def _grow_start(self, parent: int, segment: Segment) -> None:
         """What a failed join made inside a leaf of the start tree, kept as a node (see TreeJoiner)."""

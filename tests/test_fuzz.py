@@ -33,7 +33,7 @@ from hypothesis import strategies as st
 
 from leafwise.cli.main import main
 
-SHORT = 40  # examples per generator in the default run
+SHORT = 40  # examples per generator in the default run (half for plan-json)
 CASE_SECONDS = 10  # a case that takes longer is a hang
 SAVE_EVERY = 500  # the long run writes its counts this often
 LOCATED = re.compile(r"^\S+:\d+:\d+: error: \S")
@@ -117,12 +117,12 @@ def kind_of(err: BaseException) -> str:
     return f"{type(err).__name__} in {where}"
 
 
-def fuzz(name: str, profile: str, strategy, check) -> None:
+def fuzz(name: str, profile: str, strategy, check, short: int = SHORT) -> None:
     """Run `check(case)` (returns a problem or None) on `strategy`'s cases under `profile`: the short
     profile fails on the first bad case (Hypothesis shrinks it); the long one records them all."""
     findings = Findings(name)
     long = profile == "long"
-    examples = int(os.environ.get("LEAFWISE_FUZZ_EXAMPLES", "20000")) if long else SHORT
+    examples = int(os.environ.get("LEAFWISE_FUZZ_EXAMPLES", "20000")) if long else short
 
     @settings(
         max_examples=examples,
@@ -262,4 +262,5 @@ def test_byte_mutations_of_a_plan_file_verify_or_fail_located(workdir, door_plan
 @pytest.mark.parametrize("profile", PROFILES)
 def test_json_mutations_of_a_plan_file_verify_or_fail_located(workdir, door_plan, profile):
     data = json.loads(door_plan.read_text(encoding="utf-8"))
-    fuzz("plan-json", profile, fi.mutated_json(data), lambda t: check_plan(workdir, t.encode()))
+    check = lambda t: check_plan(workdir, t.encode())  # noqa: E731
+    fuzz("plan-json", profile, fi.mutated_json(data), check, short=SHORT // 2)  # verify times the whole plan

@@ -4,6 +4,7 @@ byte-level and structured mutations of the real specs, affordance files, URDFs a
 
 from __future__ import annotations
 
+import copy
 import functools
 import json
 import math
@@ -251,6 +252,12 @@ def _leaves(data, path=()):
             yield from _leaves(value, (*path, index))
 
 
+def _fresh(draw, values: list):
+    """One of `values`, copied: a list or mapping put into a file's data is mutated by later draws, and the
+    table itself must stay the same from case to case (Hypothesis replays a case from its draws)."""
+    return copy.deepcopy(draw(st.sampled_from(values)))
+
+
 def _drawn_place(draw, data) -> tuple[dict | list, str | int]:
     """A value of `data` drawn by its key path: (the mapping or list holding it, its key or index)."""
     path = draw(st.sampled_from([p for p in _leaves(data) if p]))
@@ -271,15 +278,13 @@ def mutated_affordances(draw) -> tuple[str, str]:
         parent, key = _drawn_place(draw, data)
         how = draw(st.sampled_from(["replace", "replace", "drop", "add"]))
         if how == "replace":
-            parent[key] = draw(st.sampled_from(BAD_VALUES))
+            parent[key] = _fresh(draw, BAD_VALUES)
         elif how == "drop":
             del parent[key]
         elif isinstance(parent, dict):
-            parent[draw(st.sampled_from(["extra", "Name", "poses", "kind"]))] = draw(
-                st.sampled_from(BAD_VALUES)
-            )
+            parent[draw(st.sampled_from(["extra", "Name", "poses", "kind"]))] = _fresh(draw, BAD_VALUES)
         else:
-            parent.append(draw(st.sampled_from(BAD_VALUES)))
+            parent.append(_fresh(draw, BAD_VALUES))
     return kind, yaml.safe_dump(data, sort_keys=False)
 
 
@@ -341,5 +346,5 @@ def mutated_json(draw, data) -> str:
         if draw(st.integers(0, 4)) == 0:
             del parent[key]
         else:
-            parent[key] = draw(st.sampled_from(NUMBER_REPLACEMENTS))
+            parent[key] = _fresh(draw, NUMBER_REPLACEMENTS)
     return json.dumps(data)

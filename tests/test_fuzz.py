@@ -242,8 +242,10 @@ def test_byte_mutations_of_the_urdfs_check_or_fail_located(workdir, profile):
 def door_plan(workdir) -> Path:
     """A solved plan of the door task (planned once, in the fuzz folder)."""
     out = workdir / "door.plan.json"
-    code, _, err = run_cli([str(workdir / "door.task"), "--out", str(out), "--no-rrd", "--quiet"])
-    assert code == 0, err
+    err = io.StringIO()
+    with redirect_stderr(err):  # no time bound: planning imports toppra and matplotlib, seconds under load
+        code = main([str(workdir / "door.task"), "--out", str(out), "--no-rrd", "--quiet"])
+    assert code == 0, err.getvalue()
     return out
 
 

@@ -31,6 +31,7 @@ import pytest
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
+import leafwise.cli.commands  # noqa: F401  the compiler and runtime imported before the first timed case
 from leafwise.cli.main import main
 
 SHORT = 40  # examples per generator in the default run (half for plan-json)

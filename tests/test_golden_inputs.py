@@ -85,6 +85,7 @@ AFFORDANCE_KINDS = {
     "name_given_a_list": sub(r"^name: (.*)$", r"name: [\1]"),
     "empty_file": lambda text: "",
     "not_utf8": sub(r"^# ", "# \udcff"),
+    "urdf_path_too_long": sub(r"^urdf: .*$", "urdf: " + "x" * 300),
     "nul_in_the_urdf_path": sub(r"^urdf: (.*)$", r'urdf: "\1\\0"'),
     "unknown_frame": sub(r"frame: (\w+)", r"frame: \1_typo"),
     "unknown_link": sub(r"link: (\w+)", r"link: \1_typo"),

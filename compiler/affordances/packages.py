@@ -34,8 +34,17 @@ def resolve_path(text: str, base_dir: Path) -> Path:
     """The absolute path of the file `text` names: a `package://` URI or a path relative to `base_dir`."""
     if "\x00" in text:  # a YAML "\0" escape: the OS refuses such a path outright
         raise UnresolvedPath(f"the path {text!r} holds a NUL character", "retype the path")
-    if text.startswith(PACKAGE_SCHEME):
-        return _resolve_package(text)
+    try:
+        return _resolve_package(text) if text.startswith(PACKAGE_SCHEME) else _resolve_file(text, base_dir)
+    except UnresolvedPath:
+        raise
+    except OSError as err:  # a name longer than the file system allows: is_file passes ENAMETOOLONG on
+        raise UnresolvedPath(
+            f"the path '{text}' cannot name a file: {err.strerror.lower()}", "check the path"
+        ) from err
+
+
+def _resolve_file(text: str, base_dir: Path) -> Path:
     path = Path(text).expanduser()
     if not path.is_absolute():
         path = Path(base_dir) / path

@@ -106,9 +106,12 @@ def load_checked(path: str, build: Callable[[], tuple], collision: int | None = 
     """`build()` (a pinocchio URDF build of `path`) with the parser's lines captured; the geometry model at
     `collision` in its result (None: the kinematics alone) is checked against the collision elements the
     URDF declares per link. Raises ModelFileError for a missing file, a parse error or a lost geometry."""
-    if not Path(path).is_file():
-        what = "a directory" if Path(path).is_dir() else "no such file"
-        raise ModelFileError(f"cannot load the URDF: {what}: {path}", path, None, None)
+    try:
+        missing = None if Path(path).is_file() else "a directory" if Path(path).is_dir() else "no such file"
+    except (OSError, ValueError) as err:  # a name too long for the file system, a NUL
+        missing = str(err)
+    if missing is not None:
+        raise ModelFileError(f"cannot load the URDF: {missing}: {path}", path, None, None)
     with captured_stderr() as captured:
         try:
             result = build()

@@ -225,14 +225,19 @@ def test_a_signal_at_each_moment_of_a_run_exits_cleanly_and_leaves_nothing(tmp_p
             folder.mkdir()
             command = [sys.executable, "-c", DRIVER, moment, name, str(DOOR), "--quiet"]
             command += ["--out", str(folder / "p.json"), "--rrd", str(folder / "r.rrd")]
-            runs[moment, name] = (
-                folder,
-                subprocess.Popen(
-                    command, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
-                ),
-            )
+            pipes = {"stdout": subprocess.PIPE, "stderr": subprocess.PIPE, "text": True}
+            # its own process group: a run that hangs is killed below with what it forked
+            proc = subprocess.Popen(command, cwd=folder, start_new_session=True, **pipes)
+            runs[moment, name] = folder, proc
+    try:
+        outcomes = {key: proc.communicate(timeout=120) for key, (_, proc) in runs.items()}
+    finally:
+        for _, proc in runs.values():
+            if proc.poll() is None:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait()
     for (moment, name), (folder, proc) in runs.items():
-        out, err = proc.communicate(timeout=120)
+        out, err = outcomes[moment, name]
         code, line = SIGNALS[name]
         assert (proc.returncode, err.strip(), out) == (code, line, ""), (moment, name, err)
         left = {p.name for p in files(folder) if p.is_file()}

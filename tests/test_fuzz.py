@@ -9,7 +9,8 @@ the URDFs, byte and JSON mutations of a plan file (`plan verify`).
 The default run tries SHORT examples per generator, derandomized (a few hundred in all, under 30 s). The
 long run is `pytest -m fuzz tests/test_fuzz.py` with LEAFWISE_FUZZ_EXAMPLES (per generator, default
 20 000): it records every failing input by kind instead of stopping at the first, writes them and the
-counts to LEAFWISE_FUZZ_LOG (a folder, default ./fuzz-findings) and fails if there is any.
+counts to LEAFWISE_FUZZ_LOG (a folder, default ./fuzz-findings; every SAVE_EVERY cases, so a run stopped
+early keeps them) and fails if there is any.
 """
 
 from __future__ import annotations
@@ -30,10 +31,12 @@ import pytest
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
+import leafwise.cli.commands  # noqa: F401  the compiler and runtime imported before the first timed case
 from leafwise.cli.main import main
 
-SHORT = 40  # examples per generator in the default run
+SHORT = 40  # examples per generator in the default run (half for plan-json)
 CASE_SECONDS = 10  # a case that takes longer is a hang
+SAVE_EVERY = 500  # the long run writes its counts this often
 LOCATED = re.compile(r"^\S+:\d+:\d+: error: \S")
 PROFILES = [pytest.param("short", id="short"), pytest.param("long", id="long", marks=pytest.mark.fuzz)]
 
@@ -115,12 +118,12 @@ def kind_of(err: BaseException) -> str:
     return f"{type(err).__name__} in {where}"
 
 
-def fuzz(name: str, profile: str, strategy, check) -> None:
+def fuzz(name: str, profile: str, strategy, check, short: int = SHORT) -> None:
     """Run `check(case)` (returns a problem or None) on `strategy`'s cases under `profile`: the short
     profile fails on the first bad case (Hypothesis shrinks it); the long one records them all."""
     findings = Findings(name)
     long = profile == "long"
-    examples = int(os.environ.get("LEAFWISE_FUZZ_EXAMPLES", "20000")) if long else SHORT
+    examples = int(os.environ.get("LEAFWISE_FUZZ_EXAMPLES", "20000")) if long else short
 
     @settings(
         max_examples=examples,
@@ -133,6 +136,8 @@ def fuzz(name: str, profile: str, strategy, check) -> None:
     @given(strategy)
     def run(case):
         findings.tried += 1
+        if long and findings.tried % SAVE_EVERY == 0:  # a run stopped early keeps its counts
+            findings.save()
         try:
             found = check(case)
         except Exception as err:  # a traceback, or a Hang
@@ -238,8 +243,10 @@ def test_byte_mutations_of_the_urdfs_check_or_fail_located(workdir, profile):
 def door_plan(workdir) -> Path:
     """A solved plan of the door task (planned once, in the fuzz folder)."""
     out = workdir / "door.plan.json"
-    code, _, err = run_cli([str(workdir / "door.task"), "--out", str(out), "--no-rrd", "--quiet"])
-    assert code == 0, err
+    err = io.StringIO()
+    with redirect_stderr(err):  # no time bound: planning imports toppra and matplotlib, seconds under load
+        code = main([str(workdir / "door.task"), "--out", str(out), "--no-rrd", "--quiet"])
+    assert code == 0, err.getvalue()
     return out
 
 
@@ -258,4 +265,5 @@ def test_byte_mutations_of_a_plan_file_verify_or_fail_located(workdir, door_plan
 @pytest.mark.parametrize("profile", PROFILES)
 def test_json_mutations_of_a_plan_file_verify_or_fail_located(workdir, door_plan, profile):
     data = json.loads(door_plan.read_text(encoding="utf-8"))
-    fuzz("plan-json", profile, fi.mutated_json(data), lambda t: check_plan(workdir, t.encode()))
+    check = lambda t: check_plan(workdir, t.encode())  # noqa: E731
+    fuzz("plan-json", profile, fi.mutated_json(data), check, short=SHORT // 2)  # verify times the whole plan

@@ -14,7 +14,15 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.mark.parametrize(
-    "module", ["bench.run", "bench.compare", "bench.adaptive_ab", "bench.same_plans", "bench.optimize"]
+    "module",
+    [
+        "bench.run",
+        "bench.compare",
+        "bench.adaptive_ab",
+        "bench.same_plans",
+        "bench.optimize",
+        "bench.portfolio",
+    ],
 )
 def test_a_bench_module_starts_from_the_repository_root(module):
     done = subprocess.run(

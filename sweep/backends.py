@@ -91,12 +91,8 @@ class DaskBackend:
         self.address = address
 
     def run(self, runner, tasks):
-        Client, as_completed, killed = _distributed()
-        try:
-            client = Client(self.address, timeout="10s")
-        except (OSError, TimeoutError) as err:
-            raise LeafwiseError(f"cannot reach the Dask scheduler at {self.address}: {err}") from err
-        with client:
+        _, as_completed, killed = _distributed()
+        with dask_client(self.address) as client:
             futures = {client.submit(runner, task, pure=False, retries=1): task for task in tasks}
             try:
                 for fut in as_completed(futures):
@@ -113,6 +109,15 @@ def _dask_row(fut, task, killed) -> dict:
         return task.row(error="cancelled on the cluster")
     err = fut.exception()
     return task.row(error=WORKER_DIED if isinstance(err, killed) else error_text(err))
+
+
+def dask_client(address: str):
+    """A Client of the Dask scheduler at `address`; one that cannot be reached is a LeafwiseError."""
+    Client = _distributed()[0]
+    try:
+        return Client(address, timeout="10s")
+    except (OSError, TimeoutError) as err:
+        raise LeafwiseError(f"cannot reach the Dask scheduler at {address}: {err}") from err
 
 
 def _distributed():

@@ -15,7 +15,6 @@ import signal
 import time
 from dataclasses import dataclass
 
-from leafwise.errors import LeafwiseError
 from leafwise.runtime.processes import child_signals
 
 COMPILED: dict = {}  # spec path -> CompiledTask: a forked member plans on its parent's, compiled once
@@ -110,16 +109,12 @@ def run_local(members: list[Member]) -> Outcome:
 
 def run_cluster(members: list[Member], address: str) -> Outcome:
     """Every member as a task on the Dask scheduler at `address`; the first verified plan wins."""
-    from .backends import _distributed
+    from .backends import _distributed, dask_client
 
-    Client, as_completed, _ = _distributed()
-    try:
-        client = Client(address, timeout="10s")
-    except (OSError, TimeoutError) as err:
-        raise LeafwiseError(f"cannot reach the Dask scheduler at {address}: {err}") from err
-    t0 = time.perf_counter()
+    as_completed = _distributed()[1]
     ended: list[dict] = []
-    with client:
+    with dask_client(address) as client:
+        t0 = time.perf_counter()
         futures = [client.submit(plan_member, m, pure=False) for m in members]
         try:
             for fut in as_completed(futures):

@@ -110,37 +110,36 @@ def check_reach(facts: Facts) -> None:
     task, resolved, spec, scene = facts.task, facts.resolved, facts.spec, facts.scene
     q_start, template, free = facts.q_start, facts.template, facts.free
     reaches: dict[str, Reach | None] = {}
+    handles = {h.name: h for h in spec.handles}
+    grippers = {g.name: g for g in spec.grippers}
+    data = scene.model.createData()
     for obj in moved_objects(scene, q_start, template, free):
+        pairs = [(grippers[g], handles[h]) for g, h in spec.allowed if handles[h].object == obj]
         for block, q in (("scene", q_start), ("goal", template)):
             if not _fixed_in_world(scene, resolved, obj, block):
                 continue
-            worst = None
-            for g, h in spec.allowed:
-                handle = next(x for x in spec.handles if x.name == h)
-                if handle.object != obj:
-                    continue
-                gripper = next(x for x in spec.grippers if x.name == g)
-                if g not in reaches:
-                    reaches[g] = arm_reach(scene, gripper, q_start, resolved.locks)
-                reach = reaches[g]
-                if reach is None or not all(handle.mask[:3]):
-                    worst = None
+            pin.framesForwardKinematics(scene.model, data, q)
+            misses = []  # (beyond the reach, distance, reach, handle) of each pair out of reach
+            for gripper, handle in pairs:
+                if gripper.name not in reaches:
+                    reaches[gripper.name] = arm_reach(scene, gripper, q_start, resolved.locks)
+                reach = reaches[gripper.name]
+                if reach is None or not all(handle.mask[:3]):  # not bounded: may reach it
                     break
-                d = _distance(scene, q, handle.frame, reach.base)
+                d = float(np.linalg.norm(data.oMf[scene.frame_id(handle.frame)].translation - reach.base))
                 if d <= reach.radius + MARGIN + abs(handle.offset):
-                    worst = None
                     break
-                if worst is None or d - reach.radius < worst[0] - worst[1].radius:
-                    worst = (d, reach, h)
-            if worst is not None:
-                d, reach, h = worst
-                where = "where it starts" if block == "scene" else "at its goal"
-                raise CompileError(
-                    f"{h} is out of reach {where}: it is {d:.2f} m from {reach.robot}'s base "
-                    f"({reach.joint}), and {reach.gripper} reaches at most {reach.radius:.2f} m",
-                    statement_of(task, block, obj),
-                    f"put {obj} within {reach.radius:.2f} m of ({_xyz(reach.base)}), or {reach.robot} closer",
-                )
+                misses.append((d - reach.radius, d, reach, handle.name))
+            else:
+                if misses:
+                    _, d, reach, h = min(misses, key=lambda m: m[0])
+                    where = "where it starts" if block == "scene" else "at its goal"
+                    raise CompileError(
+                        f"{h} is out of reach {where}: it is {d:.2f} m from {reach.robot}'s base "
+                        f"({reach.joint}), and {reach.gripper} reaches at most {reach.radius:.2f} m",
+                        statement_of(task, block, obj),
+                        f"put {obj} within {reach.radius:.2f} m of ({_xyz(reach.base)}), or {reach.robot} closer",
+                    )
 
 
 def _fixed_in_world(scene: Scene, resolved: ResolvedTask, obj: str, block: str) -> bool:
@@ -152,12 +151,6 @@ def _fixed_in_world(scene: Scene, resolved: ResolvedTask, obj: str, block: str) 
         return obj not in resolved.resting
     frame = scene.model.frames[scene.frame_id(resolved.surfaces[surface].frame)]
     return frame.parentJoint == 0
-
-
-def _distance(scene: Scene, q: np.ndarray, frame: str, base: np.ndarray) -> float:
-    data = scene.model.createData()
-    pin.framesForwardKinematics(scene.model, data, q)
-    return float(np.linalg.norm(data.oMf[scene.frame_id(frame)].translation - base))
 
 
 def _xyz(p: np.ndarray) -> str:

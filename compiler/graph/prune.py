@@ -31,7 +31,8 @@ def _counts(data: GraphData) -> tuple[int, int, int, int]:
     )
 
 
-def _closure(links: dict[str, set[str]], seed: str) -> set[str]:
+def closure(links: dict[str, set[str]], seed: str) -> set[str]:
+    """The states `links` (state -> the states one step on) lead to from `seed`, itself included."""
     seen, todo = {seed}, [seed]
     while todo:
         for nxt in links.get(todo.pop(), ()):
@@ -41,20 +42,32 @@ def _closure(links: dict[str, set[str]], seed: str) -> set[str]:
     return seen
 
 
-def prune(data: GraphData, start: str, goal: str) -> tuple[GraphData, Pruned]:
-    """`data` without the main states that are not reached from `start` or do not lead to `goal`."""
-    target = {
+def targets(data: GraphData) -> dict:
+    """Each transition's target state, by name."""
+    return {
         t: data.states[data.edges[t.edges[-1]].target].name for ts in data.transitions.values() for t in ts
     }
+
+
+def links(data: GraphData) -> tuple[dict[str, set[str]], dict[str, set[str]]]:
+    """(state -> the states its transitions lead to, state -> the states whose transitions lead to it),
+    through transitions of probability above 0: one of weight 0 is never drawn, so it leads nowhere."""
+    target = targets(data)
     forward: dict[str, set[str]] = {}
     backward: dict[str, set[str]] = {}
     for state, ts in data.transitions.items():
         for t in ts:
-            if t.probability <= 0:  # weight 0: never drawn, so it leads nowhere
-                continue
-            forward.setdefault(state, set()).add(target[t])
-            backward.setdefault(target[t], set()).add(state)
-    keep = _closure(forward, start) & _closure(backward, goal)
+            if t.probability > 0:
+                forward.setdefault(state, set()).add(target[t])
+                backward.setdefault(target[t], set()).add(state)
+    return forward, backward
+
+
+def prune(data: GraphData, start: str, goal: str) -> tuple[GraphData, Pruned]:
+    """`data` without the main states that are not reached from `start` or do not lead to `goal`."""
+    target = targets(data)
+    forward, backward = links(data)
+    keep = closure(forward, start) & closure(backward, goal)
     kept_transitions = {
         state: tuple(t for t in ts if target[t] in keep)
         for state, ts in data.transitions.items()

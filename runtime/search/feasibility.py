@@ -12,6 +12,7 @@ from ..model.sampling import sample_configuration
 from .diagnosis import Attempts, Tally
 from .extension import ProjectionStart
 from .problem import Problem
+from .roots import draw_goal, project_goal
 from .steering import Steering
 
 TRIES = 30  # per transition
@@ -89,14 +90,10 @@ def _try(transition, q0, q_start, steer: Steering, attempts: Attempts, tally: Ta
 
 def _goal_configurations(problem, steer, checker, attempts, rng, start) -> list[np.ndarray]:
     goal = problem.goal
-    cs = steer.constraint_set(goal.state.constraints + goal.state.leaf_constraints)
     found = []
     for _ in range(GOAL_TRIES if not goal.fully_specified else 1):
-        q = goal.template.copy()
-        if not goal.fully_specified:
-            drawn = np.where(goal.free, sample_configuration(steer.model, rng), goal.template)
-            q = np.where(goal.free, start(goal.template, drawn), drawn)
-        q = cs.project(q, cs.rhs_from(goal.template))
+        drawn = goal.template.copy() if goal.fully_specified else draw_goal(goal, steer.model, rng, start)
+        q, cs = project_goal(goal, steer, drawn)
         attempts.goal_configuration(q, cs.failure, goal.state.allowed_contacts)
         if q is not None and checker.free(q, goal.state.allowed_contacts):
             found.append(q)

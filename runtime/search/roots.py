@@ -72,19 +72,28 @@ class GoalRoots:
         return None
 
     def _sample(self) -> np.ndarray:
-        """The goal template with its free coordinates drawn (a robot base turned, not tumbled)."""
-        goal = self.goal
-        q = np.where(goal.free, sample_configuration(self.steer.model, self.rng), goal.template)
-        return np.where(goal.free, self.start(goal.template, q), q)
+        return draw_goal(self.goal, self.steer.model, self.rng, self.start)
 
     def _root(self, q: np.ndarray) -> bool:
         """Project q on the goal state (its leaf read from the template) and add it if collision-free."""
         goal = self.goal
-        cs = self.steer.constraint_set(goal.state.constraints + goal.state.leaf_constraints)
-        q = cs.project(q, cs.rhs_from(goal.template))
+        q, cs = project_goal(goal, self.steer, q)
         if self.attempts is not None:
             self.attempts.goal_configuration(q, cs.failure, goal.state.allowed_contacts)
         if q is None or not self.checker.free(q, goal.state.allowed_contacts):
             return False
         self.forest.add_root(GOAL, q, goal.state)
         return True
+
+
+def draw_goal(goal: Goal, model, rng: np.random.Generator, start: ProjectionStart) -> np.ndarray:
+    """The goal template with its free coordinates drawn (a robot base turned, not tumbled)."""
+    q = np.where(goal.free, sample_configuration(model, rng), goal.template)
+    return np.where(goal.free, start(goal.template, q), q)
+
+
+def project_goal(goal: Goal, steer: Steering, q: np.ndarray):
+    """(q projected on the goal state, its leaf read from the template, or None; the constraint set, whose
+    `failure` says why when None)."""
+    cs = steer.constraint_set(goal.state.constraints + goal.state.leaf_constraints)
+    return cs.project(q, cs.rhs_from(goal.template)), cs

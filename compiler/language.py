@@ -67,6 +67,7 @@ SETTINGS = {
         PlannerSetting("iterations", "max_iterations", None, True, "iterations 5000", "stops the search"),
         PlannerSetting("step", "step", None, True, "step 0.3", "is the longest extension inside a leaf"),
         PlannerSetting("adaptive", "adaptive", None, False, "adaptive 1", "learns the probabilities"),
+        PlannerSetting("sequence", "sequence", None, False, "sequence 0", "plans every object at once"),
         PlannerSetting(
             "max_acceleration",
             "max_acceleration",

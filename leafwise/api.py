@@ -27,7 +27,7 @@ from leafwise.runtime.plan.writer import plan_to_json
 from leafwise.runtime.plan.writer import write_plan as write_plan
 from leafwise.runtime.search.observer import Observer
 from leafwise.runtime.search.planner import PlanResult
-from leafwise.runtime.search.rrt import ConstrainedRRT
+from leafwise.runtime.search.sequence import sequence_planner
 
 __all__ = list(_API)  # the names leafwise/__init__.py exports lazily
 
@@ -47,7 +47,7 @@ def plan(
     run = compiled.with_settings(
         seed=seed, time_limit=time_limit, max_iterations=max_iterations, adaptive=adaptive, **settings
     )
-    return ConstrainedRRT(run.problem, run.settings, observer).solve()
+    return sequence_planner(run.problem, run.settings, observer).solve()
 
 
 def plan_file(compiled: CompiledTask, result: PlanResult, seed: int | None = None) -> dict:

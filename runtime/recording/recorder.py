@@ -41,6 +41,7 @@ class RerunRecorder(Observer):
         self.error: str | None = None  # why no recording was written, when its writer failed
         self._iteration = 0
         self._sent = [0, 0]  # per tree: the nodes already sent
+        self._base = [0, 0]  # per tree: the nodes of the searches before this one (sequence.py's stages)
         self._attempts: list[tuple] = []
         self._failures: list[tuple] = []
         self._blocked: deque = deque(maxlen=PAIRS_ANALYSED)  # (edge, q_from, q_to) of the last blocked paths
@@ -88,6 +89,11 @@ class RerunRecorder(Observer):
         if self._file is not None:
             self._send(iteration, trees)
 
+    def on_stage(self, problem) -> None:
+        """The next search of a sequence: its trees' nodes are numbered after the last one's."""
+        self._base = [b + n for b, n in zip(self._base, self._sent, strict=True)]
+        self._sent = [0, 0]
+
     def on_finish(self, result) -> None:
         if self._file is None or self._process is None:
             return
@@ -114,7 +120,11 @@ class RerunRecorder(Observer):
         for tree in trees:
             for index in range(self._sent[tree.index], len(tree.nodes)):
                 n = tree.nodes[index]
-                nodes.append((tree.index, index, self.world.ee_position(n.q), n.state.name, n.leaf, n.parent))
+                base = self._base[tree.index]
+                parent = None if n.parent is None else base + n.parent
+                nodes.append(
+                    (tree.index, base + index, self.world.ee_position(n.q), n.state.name, n.leaf, parent)
+                )
                 if tree.index == GOAL and n.parent is None:
                     roots.append(self.world.poses(n.q, self._robot))
             self._sent[tree.index] = len(tree.nodes)

@@ -28,12 +28,15 @@ class Observer:
     def on_iteration(self, iteration: int, trees) -> None:
         pass
 
+    def on_stage(self, problem) -> None:
+        """A plan made of several searches (sequence.py) starts the next one, on `problem`, with new trees."""
+
     def on_finish(self, result) -> None:
         pass
 
 
 HOOKS = ("on_start", "on_extend", "on_attempt", "on_projection_failure", "on_blocked")
-HOOKS += ("on_iteration", "on_finish")
+HOOKS += ("on_iteration", "on_stage", "on_finish")
 
 
 class Observers(Observer):

@@ -30,7 +30,9 @@ class PlannerSettings:
     counted in attempts), None for its default (1 s), 0 for none; `placement_bias` [0, 1]: the share of
     releases onto a surface the other tree wants the object on that put it at the wanted spot
     (placements.py), 0 for none; `focus_states`: the most states a tree extends per iteration, drawn by
-    their distance to the other tree's end when it has reached more (focus.py), 0 for every state."""
+    their distance to the other tree's end when it has reached more (focus.py), 0 for every state;
+    `sequence`: when the goal puts several resting objects elsewhere, plan a sequence of placements, one
+    object at a time, with the buffer poses it needs (sequence.py), instead of the whole task at once."""
 
     seed: int = 0
     time_limit: float = 60.0  # [s]
@@ -43,6 +45,7 @@ class PlannerSettings:
     optimize: float | None = None  # [s] the optimiser's time cap (optimize.py); None: its default, 0: off
     placement_bias: float = PLACEMENT_BIAS  # [0, 1] releases put down where the other tree wants them
     focus_states: int = FOCUS_STATES  # most states a tree extends per iteration (focus.py); 0: all
+    sequence: bool = True  # a goal that moves several resting objects: one at a time (sequence.py)
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,7 @@ from .policy import transition_policy
 from .problem import PlannerSettings, Problem
 from .roadmap import START, Segment, Tree
 from .roots import GoalRoots
-from .solution import solution
+from .solution import raw_path, solution
 from .statistics import exploration_stats
 from .steering import Steering
 
@@ -33,14 +33,22 @@ PREPARE_EDGES = 400  # a larger graph builds its constraint sets and broadphases
 class ConstrainedRRT:
     """Grows a tree from the start and one from the goal, per state, along transitions drawn by the policy."""
 
-    def __init__(self, problem: Problem, settings: PlannerSettings, observer: Observer | None = None):
+    def __init__(
+        self,
+        problem: Problem,
+        settings: PlannerSettings,
+        observer: Observer | None = None,
+        steer: Steering | None = None,
+    ):
+        """`steer`: a steering (and its collision checker) on the problem's scene to share with other runs
+        on it, whose constraint sets and broadphases are then built once (sequence.py); None: new ones."""
         self.problem = problem
         self.settings = settings
         self.observer = observer or Observer()
         self.rng = np.random.default_rng(settings.seed)
         self.model = problem.scene.model
-        self.checker = CollisionChecker(problem.scene)
-        self.steer = Steering(self.model, self.checker)
+        self.checker = steer.checker if steer is not None else CollisionChecker(problem.scene)
+        self.steer = steer if steer is not None else Steering(self.model, self.checker)
         self.forest = Forest(problem.weights, self.steer, self.observer)
         self.trees = self.forest.trees
         self.policy = transition_policy(problem.graph, settings.adaptive)
@@ -103,6 +111,14 @@ class ConstrainedRRT:
     # -- the loop ----------------------------------------------------------------------------------------
     def solve(self) -> PlanResult:
         self.observer.on_start(self.problem)
+        result = self.search(polish=True)
+        self.observer.on_finish(result)
+        return result
+
+    def search(self, polish: bool = False) -> PlanResult:
+        """Search the trees until they join or the budget ends; `polish`: the solution shortcut, shortened
+        and timed (solution.py), else its segments as the trees hold them (a part of a longer plan that is
+        polished whole: sequence.py). The observer's on_start and on_finish are the caller's."""
         t0 = time.perf_counter()
         self.forest.add_root(START, self.problem.q_start, self.problem.start_state)
         self.goal_roots.add()
@@ -116,10 +132,12 @@ class ConstrainedRRT:
             self.observer.on_iteration(iteration, self.trees)
         planning_time = time.perf_counter() - t0
         segments, found_stats = [], {}
-        if found:
+        if found and polish:
             segments, found_stats = solution(
                 self.trees, self.problem, found, self.steer, self.rng, self.settings
             )
+        elif found:
+            segments = raw_path(self.trees, self.problem, found)
         stats = exploration_stats(self.trees)
         stats.update(found_stats)
         stats.update(self.policy.stats())
@@ -134,9 +152,7 @@ class ConstrainedRRT:
             focused_iterations=self.focus.focused,
         )
         diagnosis = None if found else diagnose(self.problem, self.trees, self.attempts, self.steer)
-        result = PlanResult(found is not None, segments, stats, self.trees, diagnosis)
-        self.observer.on_finish(result)
-        return result
+        return PlanResult(found is not None, segments, stats, self.trees, diagnosis)
 
     def _one_step(self, iteration: int):
         """Both trees extend towards one q_rand, and from a state both reach they draw the same transition:

@@ -24,13 +24,33 @@ def solution(
 ) -> tuple[list[Segment], dict]:
     """The timed motion from the start to the goal through `found` (start node, goal node, segments between)
     and its statistics."""
+    return finish(problem, raw_path(trees, problem, found), steer, rng, settings)
+
+
+def raw_path(
+    trees: tuple[Tree, Tree], problem: Problem, found: tuple[int, int, list[Segment]]
+) -> list[Segment]:
+    """The motion through `found` as the trees hold it: the start tree's path to the join, the joining
+    segments, the goal tree's path run backwards along the reverse edges."""
     a, b, joining = found
     start, goal = trees
     forward = start.path_to_root(a) + joining
     reverse = {e.name: e for e in problem.graph.edges}
     for seg in reversed(goal.path_to_root(b)):
         forward.append(Segment(reverse[seg.edge.reverse], seg.configurations[::-1].copy()))
-    segments = shortcut(steer, problem.graph, forward, rng, settings.shortcut_iterations)
+    return forward
+
+
+def finish(
+    problem: Problem,
+    segments: list[Segment],
+    steer: Steering,
+    rng: np.random.Generator,
+    settings: PlannerSettings,
+) -> tuple[list[Segment], dict]:
+    """A raw motion from the start to the goal shortcut inside each leaf, shortened and timed, and its
+    statistics."""
+    segments = shortcut(steer, problem.graph, segments, rng, settings.shortcut_iterations)
     timing.load()
     segments, stats = optimize(problem, segments, steer, rng, settings)
     limits = timing.limits(problem.scene, problem.max_acceleration)

@@ -1,0 +1,538 @@
+"""A task-level sequence of placements: when the goal puts several resting objects elsewhere, plan one object at
+a time, each move a small problem of its own, and polish the whole plan once.
+
+The skeleton is PDDLStream's and HBF's idea (a plan of abstract moves first, each move's motion planned by the
+motion planner, the moves' poses drawn as needed); what is taken, and how it is cut down:
+- the moves are placements only: an object goes to its goal when its goal pose is free (no other object's
+  geometry stands there, coal says), in the task's order;
+- when no object's goal is free (the objects block each other in a cycle, as Baxter's boxes rotating round
+  their spots), one that blocks another goes to a buffer first: a pose drawn on the surface it rests on,
+  clear of every other object where it stands and where it is going, nearest to where the object stands and
+  where it goes (the temporary placement a rearrangement needs, which the whole-task search finds only by
+  luck);
+- each move is the constrained RRT on the same graph from where the last move ended, its goal the moved
+  object's leaf with the others left where they are and the robot free (the last move: the robot as the
+  task's goal says); a buffer move that fails tries the next buffer pose, and any other that fails hands
+  over to the whole-task search from where the moves got, with the time left;
+- the plan, raw, runs through the whole task's polishing (shortcuts, discrete shortening, timing:
+  solution.finish), whose "less actions" may then turn a buffer detour into one object held while the other
+  hand works.
+Each move is planned with its own seed drawn from the task's: the same spec and seed give the same plan."""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+
+import coal
+import numpy as np
+import pinocchio as pin
+
+from ..graph import ConstraintGraph, Grasp, State, Transition
+from ..model.collision import CollisionChecker
+from ..model.sampling import sample_configuration
+from .extension import ProjectionStart
+from .observer import Observer
+from .planner import PlanResult
+from .problem import Goal, PlannerSettings, Problem
+from .region import RestRegion
+from .rrt import ConstrainedRRT
+from .solution import finish
+from .steering import Steering
+
+MIN_OBJECTS = 2  # objects the goal moves for a sequence (one alone is the whole-task search's)
+SAME_POSE = 1e-6  # [m or rad] an object whose goal is within this of where it starts stays
+BUFFER_DRAWS = 100  # poses drawn for a buffer
+BUFFER_TRIES = 3  # buffer poses tried, nearest first (those a gripper can grasp)
+BUFFER_CHECKS = 12  # buffer poses checked for a grasp to find them
+CLEARANCE = 0.03  # [m] a buffer pose this far from every other object is preferred (room for the fingers)
+MOVE_SHARE = 0.25  # the share of the time left a move may take before the whole-task search takes over
+FIRST_BUDGET = 100  # [iterations] a move's first search, doubled each round its options all fail (in
+# iterations, not seconds: the same seed then gives the same plan on a busy machine; a move of one object
+# took 1 to 200 iterations, a median of 10, on the families of bench/families.py)
+GRASP_TRIES = (
+    10  # per way of grasping: projections that tell whether a pose can be grasped (1 in 4 to 10 work)
+)
+
+
+@dataclass(frozen=True, eq=False)
+class Placed:
+    """A free-flying object the goal puts elsewhere: `name`, its root joint's coordinates `at`, its contact
+    frame and the surface frame it rests on at the goal, the goal pose (7,) (None: a region, `region`)."""
+
+    name: str
+    root: int  # joint id
+    at: slice
+    geometries: tuple[int, ...]  # indices in the scene's collision model
+    contact: int  # frame id
+    surface: int  # frame id, at the goal
+    pose: np.ndarray | None  # (7,) XYZQUAT at the goal, None when the goal is a region
+    region: RestRegion | None
+
+
+@dataclass(frozen=True)
+class Move:
+    """One step of the sequence: `placed` to its goal (`pose`, None for its goal region), to a buffer pose
+    (`pose`), or grasped and held by the grasp `transition` leads to (a hand that keeps it while the others
+    work, where a buffer would cost a grasp more)."""
+
+    placed: Placed
+    kind: str  # goal | buffer | hold
+    pose: np.ndarray | None = None
+    transition: Transition | None = None
+
+
+def sequence_planner(problem: Problem, settings: PlannerSettings, observer: Observer | None = None):
+    """The planner for `problem`: a sequence of placements when the goal moves several resting objects and
+    holds nothing (and `settings.sequence` allows it), else the whole-task constrained RRT."""
+    placed = placed_objects(problem) if settings.sequence else None
+    if placed is None or len(placed) < MIN_OBJECTS:
+        return ConstrainedRRT(problem, settings, observer)
+    return SequencedPlanner(problem, settings, observer, placed)
+
+
+def placed_objects(problem: Problem) -> list[Placed] | None:
+    """The objects the goal puts elsewhere, in the task's order; None when the goal is not a rearrangement
+    of resting objects alone (it holds something, or moves a joint of an articulated object)."""
+    goal, scene = problem.goal, problem.scene
+    model = scene.model
+    if goal.state.grasps:
+        return None
+    rests = _rests(goal.state)
+    regions = {r.root: r for r in goal.regions}
+    out = []
+    covered = np.zeros(model.nq, dtype=bool)
+    for spec in scene.specs:
+        if spec.kind != "object":
+            continue
+        jid = model.getJointId(f"{spec.name}/root_joint")
+        if jid >= model.njoints or model.joints[jid].nq != 7:
+            if _moves(problem, spec.prefix):
+                return None  # an articulated object the goal moves: not a placement
+            continue
+        joint = model.joints[jid]
+        at = slice(joint.idx_q, joint.idx_q + 7)
+        covered[at] = True
+        contact = next((c for c in rests if model.frames[c].parentJoint == jid), None)
+        if contact is None:
+            return None  # held or not resting at the goal
+        region = regions.get(jid)
+        if region is None and _same_pose(goal.template[at], problem.q_start[at]):
+            continue
+        if region is not None and region.miss(model, problem.q_start) is None:
+            if rests[contact] == _rests(problem.start_state).get(contact):
+                continue
+        geometries = tuple(
+            k
+            for k, g in enumerate(scene.collision.geometryObjects)
+            if scene.geometry_owner[g.name] == spec.name
+        )
+        pose = None if region is not None else goal.template[at].copy()
+        out.append(Placed(spec.name, jid, at, geometries, contact, rests[contact], pose, region))
+    return out
+
+
+class SequencedPlanner:
+    """Plans the moves of a sequence of placements one after the other (see the module's docstring)."""
+
+    def __init__(
+        self,
+        problem: Problem,
+        settings: PlannerSettings,
+        observer: Observer | None,
+        placed: list[Placed],
+    ):
+        self.problem, self.settings, self.placed = problem, settings, placed
+        self.observer = observer or Observer()
+        self.model = problem.scene.model
+        self.checker = CollisionChecker(problem.scene)
+        self.steer = Steering(self.model, self.checker)
+        self.rng = np.random.default_rng(settings.seed)  # buffer poses, then the polishing's draws
+        self.data = self.model.createData()
+        self.geometry_data = pin.GeometryData(problem.scene.collision)
+        objects = np.zeros(self.model.nq, dtype=bool)
+        for spec in problem.scene.specs:
+            if spec.kind == "object":
+                for name, idx_q, nq, _ in problem.scene.joints():
+                    if name.startswith(spec.prefix):
+                        objects[idx_q : idx_q + nq] = True
+        locked = np.zeros(self.model.nq, dtype=bool)
+        for at in problem.graph.locked_coordinates():
+            locked[at] = True
+        self.robot_free = ~objects & ~locked  # a move's goal leaves the robot anywhere
+        self._graphs: dict[str, ConstraintGraph] = {}  # per object moved: the graph of its moves
+        self.start = ProjectionStart(problem.scene)
+        self.grippers = {g.gripper for state in problem.graph.states for g in state.grasps}
+
+    # -- the plan ------------------------------------------------------------------------------------------
+    def solve(self) -> PlanResult:
+        self.observer.on_start(self.problem)
+        t0 = time.perf_counter()
+        q, state = self.problem.q_start, self.problem.start_state
+        segments, runs, moves = [], [], []
+        remaining, holding = list(self.placed), None
+        solved, diagnosis, last = True, None, None
+        while remaining and solved:
+            options = self._next(q, state, remaining, holding)
+            last = self._plan_move(q, state, options, holding, len(remaining) == 1, t0, runs, moves)
+            if last is None and options and options[0].kind == "hold":  # no hand keeps it: a buffer then
+                placed = options[0].placed
+                options = self.buffer_moves(q, state, placed, remaining, None)
+                last = self._plan_move(q, state, options, holding, False, t0, runs, moves)
+            if last is None:
+                last = self._whole(q, state, t0, runs)  # the whole task's search from here on
+                moves.append({"object": "*", "to": "goal", "solved": last.solved, **_times(last)})
+                solved, remaining, diagnosis = last.solved, [], last.diagnosis
+            else:
+                move, last = last
+                if move.kind == "hold":
+                    holding = (move.placed, move.transition.target.grasps[0])
+                elif move.kind == "goal":
+                    remaining.remove(move.placed)
+                    holding = None if holding and holding[0] is move.placed else holding
+            if last.solved:
+                segments += last.segments
+                q, state = last.segments[-1].configurations[-1], last.segments[-1].edge.target
+        planning_time = time.perf_counter() - t0
+        stats, found_stats = _merged(runs), {}
+        if solved:
+            segments, found_stats = finish(self.problem, segments, self.steer, self.rng, self.settings)
+        else:
+            segments = []
+        stats.update(found_stats)
+        stats.update(
+            planning_time_s=planning_time,
+            total_time_s=time.perf_counter() - t0,
+            collision_checks=self.checker.checks,
+            sequence=moves,
+        )
+        result = PlanResult(solved, segments, stats, last.trees if last else None, diagnosis)
+        self.observer.on_finish(result)
+        return result
+
+    def _plan_move(self, q, state: State, options: list[Move], holding, last: bool, t0, runs, moves):
+        """(the move, its solved search) for one of `options` (None: none solved within the move's share of
+        the time left), each tried in turn with an iteration budget doubled each round from FIRST_BUDGET (restarts with
+        new seeds, as for a search's heavy tail): a move is a
+        small problem, and the pose it is to reach may be one the robot cannot reach, which only a search
+        tells. `last`: the last move, whose goal leaves the robot as the task's goal does."""
+        share = MOVE_SHARE * (self.settings.time_limit - (time.perf_counter() - t0))
+        started, budget = time.perf_counter(), FIRST_BUDGET
+        goals = [(m, self._goal(q, state, m, holding, last and m.kind == "goal")) for m in options]
+        goals = [(m, g) for m, g in goals if g is not None]
+        while goals:
+            for move, goal in goals:
+                spent = time.perf_counter() - started
+                left = self.settings.time_limit - (time.perf_counter() - t0)
+                if spent >= share or left <= 0.0 or self._iterations(runs) <= 0:
+                    return None
+                keep = holding[1] if holding and holding[0] is not move.placed else None
+                graph = self._graph(move.placed, keep)
+                problem = replace(_from(self.problem, q, state, goal), graph=graph)
+                result = self._run(problem, min(share - spent, left), runs, budget)
+                moves.append(_move_stats(move, result))
+                if result.solved:
+                    return move, result
+            budget *= 2
+        return None
+
+    def _iterations(self, runs: list[PlanResult]) -> int:
+        """The iterations the settings leave to the next search."""
+        return self.settings.max_iterations - sum(int(r.stats.get("iterations", 0)) for r in runs)
+
+    def _whole(self, q, state: State, t0: float, runs: list[PlanResult]) -> PlanResult:
+        left = self.settings.time_limit - (time.perf_counter() - t0)
+        return self._run(_from(self.problem, q, state, self.problem.goal), left, runs)
+
+    def _run(self, problem: Problem, limit: float, runs: list[PlanResult], budget: int | None = None):
+        """One search, with its own seed (the task's and the search's index), `limit` [s] and at most
+        `budget` iterations (None: those left); kept in `runs`."""
+        seed = int(np.random.SeedSequence((self.settings.seed, len(runs))).generate_state(1)[0])
+        iterations = max(0, min(self._iterations(runs), budget or self.settings.max_iterations))
+        settings = replace(self.settings, seed=seed, time_limit=max(0.0, limit), max_iterations=iterations)
+        self.observer.on_stage(problem)
+        result = ConstrainedRRT(problem, settings, self.observer, self.steer).search()
+        runs.append(result)
+        return result
+
+    def _goal(self, q: np.ndarray, state: State, move: Move, holding, final: bool) -> Goal | None:
+        """`move`'s goal from q in `state`: the object grasped as its transition says (a hold), or at the
+        move's pose (or in its region) resting on the goal's surface (a buffer: where it rests now); the
+        other objects where they are (one held still held); the robot free, or as the task's goal says
+        when `final`. None when the graph has no state for it."""
+        placed = move.placed
+        template, free = q.copy(), self.robot_free.copy()
+        if move.kind == "hold":
+            free[placed.at] = True
+            return Goal(move.transition.target, template, free)
+        if final:
+            template[self.robot_free] = self.problem.goal.template[self.robot_free]
+            free[self.robot_free] = self.problem.goal.free[self.robot_free]
+        rests, grasps = _rests(state), ()
+        if holding and holding[0] is not placed:
+            grasps, free[holding[0].at] = (holding[1],), True
+        regions: tuple[RestRegion, ...] = ()
+        if move.pose is not None:
+            template[placed.at] = move.pose
+        else:
+            regions, free[placed.at] = (placed.region,), True
+        if move.kind == "goal":
+            rests[placed.contact] = placed.surface
+        target = self._state_for(grasps, rests)
+        return None if target is None else Goal(target, template, free, regions)
+
+    # -- the skeleton ----------------------------------------------------------------------------------
+    def _next(self, q: np.ndarray, state: State, remaining: list[Placed], holding) -> list[Move]:
+        """The next move, as the options to try for it: the object held, when its goal is free; else an
+        object whose goal no other object stands on; else (a cycle) one that stands on another's goal,
+        held by a hand while another one is free, else to buffer poses."""
+        held = holding[0] if holding else None
+        if held is not None and (held.pose is None or not self._blockers(q, held, held.pose, held)):
+            return [Move(held, "goal", held.pose)]
+        for placed in remaining:
+            if placed is not held and (
+                placed.pose is None or not self._blockers(q, placed, placed.pose, held)
+            ):
+                return [Move(placed, "goal", placed.pose)]
+        resting = [p for p in remaining if p is not held]
+        blocking = [p for p in resting if any(p in self._blockers(q, o, o.pose, held) for o in remaining)]
+        placed = (blocking or resting)[0]
+        if held is None and len(self.grippers) >= 2:
+            holds = self._holds(q, state, placed, remaining)
+            if holds:
+                return holds
+        return self.buffer_moves(q, state, placed, remaining, held)
+
+    def buffer_moves(self, q, state: State, placed: Placed, remaining: list[Placed], held) -> list[Move]:
+        return [Move(placed, "buffer", pose) for pose in self._buffers(q, state, placed, remaining, held)]
+
+    def _blockers(self, q: np.ndarray, placed: Placed, pose: np.ndarray, held: Placed | None) -> list[Placed]:
+        """The other resting objects (as q poses them) that `placed` at `pose` would collide with."""
+        test = q.copy()
+        test[placed.at] = pose
+        others = [o for o in self.placed if o is not placed and o is not held]
+        return [o for o in others if self._clearance(test, placed, [o]) <= 0.0]
+
+    def _holds(self, q: np.ndarray, state: State, placed: Placed, remaining: list[Placed]) -> list[Move]:
+        """Moves that grasp `placed` with one hand and keep it: one per grasp a try finds feasible whose
+        hand leaves another that grasps each other remaining object where it stands and where it goes."""
+        out = []
+        for transition in self._graph(placed, None).transitions[state.name]:
+            if transition.kind != "grasp" or len(transition.target.grasps) != 1:
+                continue
+            hand = transition.target.grasps[0].gripper
+            others = [o for o in remaining if o is not placed]
+            if self._feasible(q, transition) and all(self._other_hand(q, state, o, hand) for o in others):
+                out.append(Move(placed, "hold", transition=transition))
+        return out
+
+    def _other_hand(self, q: np.ndarray, state: State, placed: Placed, hand: str) -> bool:
+        """Whether a gripper but `hand` grasps `placed` where it stands and at its goal pose (a region:
+        where it stands only)."""
+        grasps = [
+            t
+            for t in self._graph(placed, None).transitions[state.name]
+            if t.kind == "grasp" and all(g.gripper != hand for g in t.target.grasps)
+        ]
+        if not any(self._feasible(q, t) for t in grasps):
+            return False
+        if placed.pose is None:
+            return True
+        there = q.copy()
+        there[placed.at] = placed.pose
+        standing = frozenset(o.name for o in self._blockers(q, placed, placed.pose, None))
+        return any(self._feasible(there, t, standing) for t in grasps)
+
+    def _buffers(
+        self, q: np.ndarray, state: State, placed: Placed, remaining: list[Placed], held: Placed | None
+    ) -> list[np.ndarray]:
+        """Up to BUFFER_TRIES poses for `placed` on the surface it rests on, turned as it is, that a gripper
+        can grasp: clear of every other resting object where it stands and (the remaining ones) where it
+        goes, those CLEARANCE clear first, then the nearest to where the object stands plus to where it
+        goes."""
+        surface = _rests(state)[placed.contact]
+        polygon = next(
+            c.polygon
+            for c in state.constraints + state.leaf_constraints
+            if getattr(c, "polygon", None) is not None
+            and (c.object_frame, c.surface_frame) == (placed.contact, surface)
+        )
+        region = RestRegion(placed.name, "", placed.root, placed.contact, surface, polygon)
+        x, y, yaw = region.where(self.model, q)
+        region, here = replace(region, yaw=yaw), np.array([x, y])
+        goal = here
+        if placed.pose is not None:  # where its goal pose is in the surface's frame
+            there = q.copy()
+            there[placed.at] = placed.pose
+            goal = np.array(region.where(self.model, there)[:2])
+        standing = [o for o in self.placed if o is not placed and o is not held]
+        going = [o for o in remaining if o is not placed and o.pose is not None]
+        scored = []
+        for _ in range(BUFFER_DRAWS):
+            test = q.copy()
+            region.draw(self.model, test, self.rng)
+            if not self.checker.free(test, state.allowed_contacts):
+                continue
+            ahead = test.copy()
+            for o in going:
+                ahead[o.at] = o.pose
+            clearance = min(self._clearance(test, placed, standing), self._clearance(ahead, placed, going))
+            if clearance <= 0.0:
+                continue
+            xy = np.array(region.where(self.model, test)[:2])
+            cost = float(np.linalg.norm(xy - here) + np.linalg.norm(xy - goal))
+            scored.append((clearance < CLEARANCE, cost, test))
+        scored.sort(key=lambda s: (s[0], s[1]))
+        keep = self._held_grasp(state, held)
+        grasps = [t for t in self._graph(placed, keep).transitions[state.name] if t.kind == "grasp"]
+        out = []
+        for _, _, test in scored[:BUFFER_CHECKS]:
+            if any(self._feasible(test, t) for t in grasps):
+                out.append(test[placed.at].copy())
+                if len(out) == BUFFER_TRIES:
+                    break
+        return out
+
+    def _held_grasp(self, state: State, held: Placed | None) -> Grasp | None:
+        return next((g for g in state.grasps if held is not None and g.object == held.name), None)
+
+    def _feasible(self, q: np.ndarray, transition: Transition, ignore: frozenset[str] = frozenset()) -> bool:
+        """Whether a try of `transition` from q works: its waypoints projected from q's leaf in turn, the
+        robot started at random (GRASP_TRIES tries), each collision-free but for the models `ignore` names
+        (objects that will have moved away)."""
+        owner = self.problem.scene.geometry_owner
+        for _ in range(GRASP_TRIES):
+            q_prev = q
+            robot = self.start(q, sample_configuration(self.model, self.rng))
+            for k, edge in enumerate(transition.edges):
+                cs = self.steer.constraint_set(edge.target_constraints)
+                q_next = cs.project(robot if k == 0 else q_prev, cs.rhs_from(q_prev))
+                if q_next is None:
+                    break
+                pairs = self.checker.colliding_pairs(q_next, edge.allowed_contacts) if ignore else None
+                if ignore and any(owner[a] not in ignore and owner[b] not in ignore for a, b in pairs):
+                    break
+                if not ignore and not self.checker.free(q_next, edge.allowed_contacts):
+                    break
+                q_prev = q_next
+            else:
+                return True
+        return False
+
+    def _graph(self, placed: Placed, keep: Grasp | None) -> ConstraintGraph:
+        """The graph of `placed`'s moves while `keep` holds (holding_only), built once."""
+        key = (placed.name, keep)
+        graph = self._graphs.get(key)
+        if graph is None:
+            graph = self._graphs[key] = holding_only(self.problem.graph, placed.name, keep)
+        return graph
+
+    def _clearance(self, q: np.ndarray, placed: Placed, others) -> float:
+        """The least distance between the geometries of `placed` and of the objects `others` at q (negative:
+        they penetrate; inf: no others)."""
+        collision = self.problem.scene.collision
+        pin.framesForwardKinematics(self.model, self.data, q)
+        pin.updateGeometryPlacements(self.model, self.data, collision, self.geometry_data)
+        placement = self.geometry_data.oMg
+        request, best = coal.DistanceRequest(), math.inf
+        for i in placed.geometries:
+            gi, mi = collision.geometryObjects[i].geometry, _transform(placement[i])
+            for other in others:
+                for j in other.geometries:
+                    gj, mj = collision.geometryObjects[j].geometry, _transform(placement[j])
+                    best = min(best, coal.distance(gi, mi, gj, mj, request, coal.DistanceResult()))
+        return best
+
+    # -- the graph's states ------------------------------------------------------------------------------
+    def _state_for(self, grasps: tuple[Grasp, ...], rests: dict[int, int]) -> State | None:
+        """The main state holding `grasps` alone where the objects rest as `rests` (contact frame ->
+        surface frame), if the graph has it."""
+        for state in self.problem.graph.main_states():
+            if set(state.grasps) == set(grasps) and _rests(state) == rests:
+                return state
+        return None
+
+
+def holding_only(graph: ConstraintGraph, name: str, keep: Grasp | None = None) -> ConstraintGraph:
+    """The part of `graph` a move of the object `name` searches: the transitions through states where
+    nothing else is held, but for the grasp `keep` (an object a hand keeps meanwhile), which every state
+    holds. The other objects stay where they rest, so grasping one is a detour; without the cut a move's
+    search grows with the objects it leaves alone."""
+
+    def alone(state: State) -> bool:
+        kept = keep is None or keep in state.grasps
+        return kept and all(g.object == name or g == keep for g in state.grasps)
+
+    kept = set()
+    for transitions in graph.transitions.values():
+        for t in transitions:
+            if all(alone(e.source) and alone(e.target) for e in t.edges):
+                kept.update(t.edges)
+    edges = tuple(e for e in graph.edges if e in kept)
+    states = tuple(s for s in graph.states if any(e.source is s or e.target is s for e in edges))
+    return ConstraintGraph(states, edges, graph.global_constraints)
+
+
+def _from(problem: Problem, q: np.ndarray, state: State, goal: Goal) -> Problem:
+    """`problem` from q in `state` to `goal`."""
+    return replace(problem, q_start=q.copy(), start_state=state, goal=goal)
+
+
+def _rests(state: State) -> dict[int, int]:
+    """contact frame -> surface frame of every object resting in `state`."""
+    return {c.rest[0]: c.rest[1] for c in state.constraints + state.leaf_constraints if c.rest is not None}
+
+
+def _same_pose(a: np.ndarray, b: np.ndarray) -> bool:
+    return bool(np.abs(pin.log6(pin.XYZQUATToSE3(a).actInv(pin.XYZQUATToSE3(b))).vector).max() <= SAME_POSE)
+
+
+def _moves(problem: Problem, prefix: str) -> bool:
+    """Whether the goal sets a joint of the model `prefix` names elsewhere than where it starts."""
+    for name, idx_q, nq, _ in problem.scene.joints():
+        if name.startswith(prefix):
+            at = slice(idx_q, idx_q + nq)
+            if not problem.goal.free[at].all() and not np.allclose(
+                problem.goal.template[at], problem.q_start[at]
+            ):
+                return True
+    return False
+
+
+def _transform(m: pin.SE3) -> coal.Transform3s:
+    return coal.Transform3s(m.rotation, m.translation)
+
+
+def _times(result: PlanResult) -> dict:
+    return {
+        "planning_time_s": float(result.stats.get("planning_time_s", 0.0)),
+        "iterations": int(result.stats.get("iterations", 0)),
+    }
+
+
+def _move_stats(move: Move, result: PlanResult) -> dict:
+    return {
+        "object": move.placed.name,
+        "to": move.kind,
+        "solved": result.solved,
+        **_times(result),
+    }
+
+
+def _merged(runs: list[PlanResult]) -> dict:
+    """The runs' statistics added up (the counters and node counts; per-state node counts per state)."""
+    out: dict = {}
+    for run in runs:
+        for key, value in run.stats.items():
+            if isinstance(value, bool) or key in ("e_distri", "e_foliation"):
+                continue
+            if isinstance(value, (int, float)):
+                out[key] = out.get(key, 0) + value
+            elif isinstance(value, dict) and all(isinstance(v, (int, float)) for v in value.values()):
+                merged = out.setdefault(key, {})
+                for k, v in value.items():
+                    merged[k] = merged.get(k, 0) + v
+    total = out.get("nodes", 0)
+    out["e_foliation"] = out.get("leaves", 0) / total if total else 0.0
+    return out

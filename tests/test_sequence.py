@@ -1,0 +1,77 @@
+"""The sequence of placements (runtime/search/sequence.py): which goals it takes, the graph a move searches,
+and plans that rotate boxes through a cycle with a hand that holds one (two grippers) or a buffer pose (one
+gripper), each verified by the strict `plan verify`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import leafwise
+from leafwise.runtime.search.optimize import grasp_changes
+from leafwise.runtime.search.rrt import ConstrainedRRT
+from leafwise.runtime.search.sequence import SequencedPlanner, holding_only, sequence_planner
+
+ROOT = Path(__file__).resolve().parents[1]
+FAMILIES = ROOT / "bench" / "problems" / "families"
+
+
+@pytest.fixture(scope="module")
+def baxter_2():
+    return leafwise.compile_task(str(FAMILIES / "baxter_boxes_2.task"), visuals=False)
+
+
+def _plan(compiled, seed: int):
+    run = compiled.with_settings(seed=seed, time_limit=60.0)
+    result = sequence_planner(run.problem, run.settings).solve()
+    assert result.solved
+    report = leafwise.verify_plan(leafwise.plan_file(run, result, seed), run.problem)
+    assert report.ok, report.problems
+    return result
+
+
+def test_a_goal_that_moves_several_resting_objects_is_sequenced(baxter_2):
+    assert isinstance(sequence_planner(baxter_2.problem, baxter_2.settings), SequencedPlanner)
+    off = baxter_2.with_settings(sequence=False)
+    assert isinstance(sequence_planner(off.problem, off.settings), ConstrainedRRT)
+
+
+def test_a_goal_that_moves_one_object_or_a_drawer_is_the_whole_task_search():
+    for spec in ("ur5_pick_place", "box_in_drawer"):
+        compiled = leafwise.compile_task(str(ROOT / "specs" / f"{spec}.task"), visuals=False)
+        assert isinstance(sequence_planner(compiled.problem, compiled.settings), ConstrainedRRT), spec
+
+
+def test_a_move_searches_only_the_states_that_hold_its_object(baxter_2):
+    graph = baxter_2.graph
+    box1 = holding_only(graph, "box1")
+    assert baxter_2.problem.start_state in box1.states
+    assert {g.object for s in box1.states for g in s.grasps} == {"box1"}
+    assert len(box1.states) < len(graph.states)
+    grasp = next(s for s in box1.states if len(s.grasps) == 1).grasps[0]
+    kept = holding_only(graph, "box2", grasp)
+    assert kept.states and all(grasp in s.grasps for s in kept.states)
+    assert {g.object for s in kept.states for g in s.grasps} == {"box1", "box2"}
+
+
+def test_two_hands_swap_two_boxes_holding_one_with_one_grasp_each(baxter_2):
+    """Baxter swaps two boxes: one hand keeps box1 while the other puts box2 on its spot (no buffer)."""
+    result = _plan(baxter_2, seed=1)
+    kinds = [(m["object"], m["to"]) for m in result.stats["sequence"] if m["solved"]]
+    assert kinds == [("box1", "hold"), ("box2", "goal"), ("box1", "goal")]
+    assert grasp_changes(result.segments) == (2, 2)
+
+
+def test_one_gripper_breaks_a_cycle_with_a_buffer_pose():
+    compiled = leafwise.compile_task(str(FAMILIES / "ur5_swap_2.task"), visuals=False)
+    result = _plan(compiled, seed=1)
+    kinds = [m["to"] for m in result.stats["sequence"] if m["solved"]]
+    assert kinds[0] == "buffer" and kinds.count("goal") == 2
+
+
+def test_the_same_seed_gives_the_same_plan(baxter_2):
+    a, b = _plan(baxter_2, seed=2), _plan(baxter_2, seed=2)
+    assert len(a.segments) == len(b.segments)
+    for x, y in zip(a.segments, b.segments, strict=True):
+        assert x.edge is y.edge and (x.configurations == y.configurations).all()

@@ -41,6 +41,7 @@ from .rrt import ConstrainedRRT
 from .solution import finish
 from .steering import Steering
 
+MAX_MOVES = 3  # per object the goal moves: more moves than that and the whole-task search takes over
 MIN_OBJECTS = 2  # objects the goal moves for a sequence (one alone is the whole-task search's)
 SAME_POSE = 1e-6  # [m or rad] an object whose goal is within this of where it starts stays
 BUFFER_DRAWS = 100  # poses drawn for a buffer
@@ -100,6 +101,10 @@ def placed_objects(problem: Problem) -> list[Placed] | None:
     if goal.state.grasps:
         return None
     rests = _rests(goal.state)
+    objects = {model.getJointId(f"{spec.name}/root_joint") for spec in scene.specs if spec.kind == "object"}
+    for surface in (*rests.values(), *_rests(problem.start_state).values()):
+        if _below(model, model.frames[surface].parentJoint, objects):
+            return None  # something rests on an object (a stack, a drawer): the order is not a placement's
     regions = {r.root: r for r in goal.regions}
     out = []
     covered = np.zeros(model.nq, dtype=bool)
@@ -163,6 +168,7 @@ class SequencedPlanner:
         self.robot_free = ~objects & ~locked  # a move's goal leaves the robot anywhere
         self._graphs: dict[str, ConstraintGraph] = {}  # per object moved: the graph of its moves
         self.start = ProjectionStart(problem.scene)
+        self._moved: list[Placed] = []  # the object of each move made
         self.grippers = {g.gripper for state in problem.graph.states for g in state.grasps}
 
     # -- the plan ------------------------------------------------------------------------------------------
@@ -175,6 +181,11 @@ class SequencedPlanner:
         solved, diagnosis, last = True, None, None
         while remaining and solved:
             options = self._next(q, state, remaining, holding)
+            stuck = (
+                moves and options and options[0].kind == "buffer" and self._moved[-1:] == [options[0].placed]
+            )
+            if stuck or len(self._moved) > MAX_MOVES * len(self.placed):
+                options = []  # a cycle a buffer did not break: the whole task's search from here on
             last = self._plan_move(q, state, options, holding, len(remaining) == 1, t0, runs, moves)
             if last is None and options and options[0].kind == "hold":  # no hand keeps it: a buffer then
                 placed = options[0].placed
@@ -186,6 +197,7 @@ class SequencedPlanner:
                 solved, remaining, diagnosis = last.solved, [], last.diagnosis
             else:
                 move, last = last
+                self._moved.append(move.placed)
                 if move.kind == "hold":
                     holding = (move.placed, move.transition.target.grasps[0])
                 elif move.kind == "goal":
@@ -482,6 +494,15 @@ def _from(problem: Problem, q: np.ndarray, state: State, goal: Goal) -> Problem:
 def _rests(state: State) -> dict[int, int]:
     """contact frame -> surface frame of every object resting in `state`."""
     return {c.rest[0]: c.rest[1] for c in state.constraints + state.leaf_constraints if c.rest is not None}
+
+
+def _below(model: pin.Model, joint: int, roots: set[int]) -> bool:
+    """Whether `joint` is one of `roots` or below one."""
+    while joint > 0:
+        if joint in roots:
+            return True
+        joint = model.parents[joint]
+    return False
 
 
 def _same_pose(a: np.ndarray, b: np.ndarray) -> bool:

@@ -166,7 +166,7 @@ class SequencedPlanner:
         for at in problem.graph.locked_coordinates():
             locked[at] = True
         self.robot_free = ~objects & ~locked  # a move's goal leaves the robot anywhere
-        self._graphs: dict[str, ConstraintGraph] = {}  # per object moved: the graph of its moves
+        self._graphs: dict[tuple, ConstraintGraph] = {}  # per object moved: the graph of its moves
         self.start = ProjectionStart(problem.scene)
         self._moved: list[Placed] = []  # the object of each move made
         self.grippers = {g.gripper for state in problem.graph.states for g in state.grasps}
@@ -240,7 +240,7 @@ class SequencedPlanner:
                 if spent >= share or left <= 0.0 or self._iterations(runs) <= 0:
                     return None
                 keep = holding[1] if holding and holding[0] is not move.placed else None
-                graph = self._graph(move.placed, keep)
+                graph = self._graph(move.placed, keep, state)
                 problem = replace(_from(self.problem, q, state, goal), graph=graph)
                 result = self._run(problem, min(share - spent, left), runs, budget)
                 moves.append(_move_stats(move, result))
@@ -330,7 +330,7 @@ class SequencedPlanner:
         """Moves that grasp `placed` with one hand and keep it: one per grasp a try finds feasible whose
         hand leaves another that grasps each other remaining object where it stands and where it goes."""
         out = []
-        for transition in self._graph(placed, None).transitions[state.name]:
+        for transition in self._graph(placed, None, state).transitions[state.name]:
             if transition.kind != "grasp" or len(transition.target.grasps) != 1:
                 continue
             hand = transition.target.grasps[0].gripper
@@ -344,7 +344,7 @@ class SequencedPlanner:
         where it stands only)."""
         grasps = [
             t
-            for t in self._graph(placed, None).transitions[state.name]
+            for t in self._graph(placed, None, state).transitions[state.name]
             if t.kind == "grasp" and all(g.gripper != hand for g in t.target.grasps)
         ]
         if not any(self._feasible(q, t) for t in grasps):
@@ -397,7 +397,7 @@ class SequencedPlanner:
             scored.append((clearance < CLEARANCE, cost, test))
         scored.sort(key=lambda s: (s[0], s[1]))
         keep = self._held_grasp(state, held)
-        grasps = [t for t in self._graph(placed, keep).transitions[state.name] if t.kind == "grasp"]
+        grasps = [t for t in self._graph(placed, keep, state).transitions[state.name] if t.kind == "grasp"]
         out = []
         for _, _, test in scored[:BUFFER_CHECKS]:
             if any(self._feasible(test, t) for t in grasps):
@@ -432,12 +432,14 @@ class SequencedPlanner:
                 return True
         return False
 
-    def _graph(self, placed: Placed, keep: Grasp | None) -> ConstraintGraph:
-        """The graph of `placed`'s moves while `keep` holds (holding_only), built once."""
-        key = (placed.name, keep)
+    def _graph(self, placed: Placed, keep: Grasp | None, state: State) -> ConstraintGraph:
+        """The graph of `placed`'s moves from `state` while `keep` holds (holding_only: the other objects
+        resting as in `state`), built once."""
+        rests = {c: surface for c, surface in _rests(state).items() if c != placed.contact}
+        key = (placed.name, keep, tuple(sorted(rests.items())))
         graph = self._graphs.get(key)
         if graph is None:
-            graph = self._graphs[key] = holding_only(self.problem.graph, placed.name, keep)
+            graph = self._graphs[key] = holding_only(self.problem.graph, placed.name, keep, rests)
         return graph
 
     def _clearance(self, q: np.ndarray, placed: Placed, others) -> float:
@@ -466,23 +468,40 @@ class SequencedPlanner:
         return None
 
 
-def holding_only(graph: ConstraintGraph, name: str, keep: Grasp | None = None) -> ConstraintGraph:
+def holding_only(
+    graph: ConstraintGraph, name: str, keep: Grasp | None = None, rests: dict[int, int] | None = None
+) -> ConstraintGraph:
     """The part of `graph` a move of the object `name` searches: the transitions through states where
     nothing else is held, but for the grasp `keep` (an object a hand keeps meanwhile), which every state
-    holds. The other objects stay where they rest, so grasping one is a detour; without the cut a move's
-    search grows with the objects it leaves alone."""
+    holds, and where the objects `rests` names (contact frame -> surface frame) rest as it says. The other
+    objects stay where they rest, so grasping one is a detour; without the cut a move's search grows with
+    the objects it leaves alone (sorting 8 objects: 256 states where nothing is held, one per way the
+    objects rest)."""
+    rests = rests or {}
 
     def alone(state: State) -> bool:
-        kept = keep is None or keep in state.grasps
-        return kept and all(g.object == name or g == keep for g in state.grasps)
+        if keep is not None and keep not in state.grasps:
+            return False
+        if not all(g.object == name or g == keep for g in state.grasps):
+            return False
+        here = _rests(state)
+        return all(here.get(contact) == surface for contact, surface in rests.items())
+
+    verdict: dict[int, bool] = {}
+
+    def ok(state: State) -> bool:
+        if id(state) not in verdict:
+            verdict[id(state)] = alone(state)
+        return verdict[id(state)]
 
     kept = set()
     for transitions in graph.transitions.values():
         for t in transitions:
-            if all(alone(e.source) and alone(e.target) for e in t.edges):
+            if all(ok(e.source) and ok(e.target) for e in t.edges):
                 kept.update(t.edges)
     edges = tuple(e for e in graph.edges if e in kept)
-    states = tuple(s for s in graph.states if any(e.source is s or e.target is s for e in edges))
+    ends = {id(e.source) for e in edges} | {id(e.target) for e in edges}
+    states = tuple(s for s in graph.states if id(s) in ends)
     return ConstraintGraph(states, edges, graph.global_constraints)
 
 

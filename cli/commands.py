@@ -165,6 +165,8 @@ def _report(result, out: Path, rrd: Path | None) -> str:
             f"  {len(result.segments)} segments, "
             f"{sum(len(seg.configurations) for seg in result.segments)} configurations"
         )
+    if result.solved and s.get("sequence"):
+        lines.append("  one object at a time: " + ", ".join(_move(m) for m in s["sequence"] if m["solved"]))
     if result.solved and "optimize" in s:
         o = s["optimize"]
         lines.append(
@@ -177,6 +179,15 @@ def _report(result, out: Path, rrd: Path | None) -> str:
     if rrd is not None:
         lines.append(f"recording: {rrd}")
     return "\n".join(lines)
+
+
+def _move(move: dict) -> str:
+    """A move of the sequence of placements (runtime/search/sequence.py), as the report names it."""
+    if move["object"] == "*":
+        return "the rest at once"
+    return {"hold": f"{move['object']} held", "buffer": f"{move['object']} put aside"}.get(
+        move["to"], f"{move['object']} to its goal"
+    )
 
 
 def _explored(diagnosis: dict, shown: int = 6) -> list[str]:

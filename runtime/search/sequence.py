@@ -264,7 +264,8 @@ class SequencedPlanner:
         iterations = max(0, min(self._iterations(runs), budget or self.settings.max_iterations))
         settings = replace(self.settings, seed=seed, time_limit=max(0.0, limit), max_iterations=iterations)
         self.observer.on_stage(problem)
-        result = ConstrainedRRT(problem, settings, self.observer, self.steer).search()
+        offset = sum(int(r.stats.get("iterations", 0)) for r in runs)
+        result = ConstrainedRRT(problem, settings, _Later(self.observer, offset), self.steer).search()
         runs.append(result)
         return result
 
@@ -466,6 +467,28 @@ class SequencedPlanner:
             if set(state.grasps) == set(grasps) and _rests(state) == rests:
                 return state
         return None
+
+
+class _Later(Observer):
+    """A move's observer: `observer`'s hooks, the move's iterations numbered after the moves before it."""
+
+    def __init__(self, observer: Observer, offset: int):
+        self.observer, self.offset = observer, offset
+
+    def on_extend(self, iteration: int, tree, node_index: int) -> None:
+        self.observer.on_extend(iteration + self.offset, tree, node_index)
+
+    def on_attempt(self, *args) -> None:
+        self.observer.on_attempt(*args)
+
+    def on_projection_failure(self, *args) -> None:
+        self.observer.on_projection_failure(*args)
+
+    def on_blocked(self, *args) -> None:
+        self.observer.on_blocked(*args)
+
+    def on_iteration(self, iteration: int, trees) -> None:
+        self.observer.on_iteration(iteration + self.offset, trees)
 
 
 def holding_only(

@@ -297,25 +297,27 @@ class SequencedPlanner:
 
     # -- the skeleton ----------------------------------------------------------------------------------
     def _next(self, q: np.ndarray, state: State, remaining: list[Placed], holding) -> list[Move]:
-        """The next move, as the options to try for it: the object held, when its goal is free; else an
-        object whose goal no other object stands on; else (a cycle) one that stands on another's goal,
-        held by a hand while another one is free, else to buffer poses."""
+        """The next move, as the options to try for it in turn: the object held, when its goal is free, and
+        every object whose goal no other object stands on (one may still be out of reach while another
+        stands in front of it); else (a cycle) one that stands on another's goal, held by a hand while
+        another one is free, else to buffer poses (of the first two such objects)."""
         held = holding[0] if holding else None
-        if held is not None and (held.pose is None or not self._blockers(q, held, held.pose, held)):
-            return [Move(held, "goal", held.pose)]
-        for placed in remaining:
-            if placed is not held and (
-                placed.pose is None or not self._blockers(q, placed, placed.pose, held)
-            ):
-                return [Move(placed, "goal", placed.pose)]
+        ready = [
+            Move(p, "goal", p.pose)
+            for p in ([held] if held is not None else []) + [p for p in remaining if p is not held]
+            if p.pose is None or not self._blockers(q, p, p.pose, held)
+        ]
+        if ready:
+            return ready
         resting = [p for p in remaining if p is not held]
         blocking = [p for p in resting if any(p in self._blockers(q, o, o.pose, held) for o in remaining)]
-        placed = (blocking or resting)[0]
+        blocking = blocking or resting
         if held is None and len(self.grippers) >= 2:
-            holds = self._holds(q, state, placed, remaining)
-            if holds:
-                return holds
-        return self.buffer_moves(q, state, placed, remaining, held)
+            for placed in blocking:
+                holds = self._holds(q, state, placed, remaining)
+                if holds:
+                    return holds
+        return [m for placed in blocking[:2] for m in self.buffer_moves(q, state, placed, remaining, held)]
 
     def buffer_moves(self, q, state: State, placed: Placed, remaining: list[Placed], held) -> list[Move]:
         return [Move(placed, "buffer", pose) for pose in self._buffers(q, state, placed, remaining, held)]

@@ -25,7 +25,7 @@ from leafwise.runtime.plan.verify import verify_plan
 from leafwise.runtime.plan.writer import plan_to_json
 from leafwise.runtime.search import solution as solution_module
 from leafwise.runtime.search.optimize import grasp_changes
-from leafwise.runtime.search.rrt import ConstrainedRRT
+from leafwise.runtime.search.sequence import sequence_planner
 
 from .machine import this_machine
 
@@ -82,7 +82,7 @@ def run_problem(spec: Path, seeds: list[int], time_limit: float) -> list[dict]:
     try:
         for seed in seeds:
             run = compiled.with_settings(seed=seed, time_limit=time_limit)
-            result = ConstrainedRRT(run.problem, run.settings).solve()
+            result = sequence_planner(run.problem, run.settings).solve()
             row = {"problem": spec.stem, "seed": seed, "solved": result.solved}
             if result.solved:
                 data = plan_to_json(run.problem, result, str(spec), compiled.resolved.text, seed)

@@ -5,6 +5,7 @@ portfolio's `stats.portfolio.wall_s`, an unsolved trial counting at the time lim
 passed `plan verify` in its member; it is verified again here from the file.
 
     python -m bench.portfolio bench/problems/baxter_3_boxes.task --k 1,2,4 --trials 10 --time-limit 60
+    python -m bench.portfolio SPEC --k 1,2,4 --cluster tcp://127.0.0.1:8786 --cluster-from 4  # K=4 on Dask
 """
 
 from __future__ import annotations
@@ -22,10 +23,11 @@ import numpy as np
 from .machine import this_machine
 
 
-def trial(spec: str, k: int, t: int, time_limit: float, work: Path) -> dict:
+def trial(spec: str, k: int, t: int, time_limit: float, work: Path, cluster: str | None = None) -> dict:
     out = work / f"k{k}_t{t}.json"
     cmd = [sys.executable, "-m", "leafwise.cli.main", spec, "--portfolio", str(k), "--seed", str(1 + t * k)]
     cmd += ["--no-rrd", "--quiet", "--time-limit", str(time_limit), "--out", str(out)]
+    cmd += ["--cluster", cluster] if cluster else []
     done = subprocess.run(cmd, capture_output=True, text=True, check=False)
     if done.returncode not in (0, 1) or not out.is_file():
         return {"k": k, "trial": t, "error": done.stderr.strip()[-300:]}
@@ -56,6 +58,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--k", default="1,2,4", help="portfolio sizes, comma-separated")
     p.add_argument("--trials", type=int, default=10)
     p.add_argument("--time-limit", type=float, default=60.0)
+    p.add_argument("--cluster", help="a Dask scheduler's address (tcp://host:port): the members run there")
+    p.add_argument(
+        "--cluster-from", type=int, default=0, help="the smallest K run on --cluster (others local)"
+    )
     args = p.parse_args(argv)
     ks = [int(k) for k in args.k.split(",")]
     machine = this_machine(Path(__file__).resolve().parents[1])
@@ -65,7 +71,8 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as work:
         for t in range(args.trials):  # K alternate inside a trial: a change of load hits every K alike
             for k in ks:
-                rows.append(trial(args.spec, k, t, args.time_limit, Path(work)))
+                on = args.cluster if args.cluster and k >= args.cluster_from else None
+                rows.append(trial(args.spec, k, t, args.time_limit, Path(work), on) | {"cluster": bool(on)})
                 print(json.dumps(rows[-1]), flush=True)
     print(f"# load at the end {os.getloadavg()[0]:.1f}")
     print("| K | verified | median wall to the winner [s] | 90th percentile [s] |")

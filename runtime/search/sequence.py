@@ -41,6 +41,7 @@ from .rrt import ConstrainedRRT
 from .solution import finish
 from .steering import Steering
 
+HITS = 3  # collisions of a failed move's search with another object that put it in the way
 MAX_MOVES = 3  # per object the goal moves: more moves than that and the whole-task search takes over
 MIN_OBJECTS = 2  # objects the goal moves for a sequence (one alone is the whole-task search's)
 SAME_POSE = 1e-6  # [m or rad] an object whose goal is within this of where it starts stays
@@ -70,6 +71,7 @@ class Placed:
     surface: int  # frame id, at the goal
     pose: np.ndarray | None  # (7,) XYZQUAT at the goal, None when the goal is a region
     region: RestRegion | None
+    moves: bool = True  # False: the goal leaves it where it stands (it moves only when in the way)
 
 
 @dataclass(frozen=True)
@@ -82,20 +84,29 @@ class Move:
     kind: str  # goal | buffer | hold
     pose: np.ndarray | None = None
     transition: Transition | None = None
+    surface: int | None = None  # a buffer's surface frame
+    freeing: Placed | None = None  # a buffer's: the object it stood in front of
 
 
 def sequence_planner(problem: Problem, settings: PlannerSettings, observer: Observer | None = None):
     """The planner for `problem`: a sequence of placements when the goal moves several resting objects and
     holds nothing (and `settings.sequence` allows it), else the whole-task constrained RRT."""
     placed = placed_objects(problem) if settings.sequence else None
-    if placed is None or len(placed) < MIN_OBJECTS:
+    moving = [p for p in placed or () if p.moves]
+    if not moving or (len(moving) < MIN_OBJECTS and len(placed) < MIN_OBJECTS):
         return ConstrainedRRT(problem, settings, observer)
-    return SequencedPlanner(problem, settings, observer, placed)
+    planner = SequencedPlanner(problem, settings, observer, placed)
+    if len(moving) < MIN_OBJECTS:  # one object: a sequence only when another stands in its way
+        q, state = problem.q_start, problem.start_state
+        if not planner.obstructers(q, state, moving[0], None, np.random.default_rng(settings.seed)):
+            return ConstrainedRRT(problem, settings, observer)
+    return planner
 
 
 def placed_objects(problem: Problem) -> list[Placed] | None:
-    """The objects the goal puts elsewhere, in the task's order; None when the goal is not a rearrangement
-    of resting objects alone (it holds something, or moves a joint of an articulated object)."""
+    """The free-flying objects resting at the start and at the goal, in the task's order, those the goal puts
+    elsewhere with `moves`; None when the goal is not a rearrangement of resting objects alone (it holds
+    something, or moves a joint of an articulated object)."""
     goal, scene = problem.goal, problem.scene
     model = scene.model
     if goal.state.grasps:
@@ -107,7 +118,6 @@ def placed_objects(problem: Problem) -> list[Placed] | None:
             return None  # something rests on an object (a stack, a drawer): the order is not a placement's
     regions = {r.root: r for r in goal.regions}
     out = []
-    covered = np.zeros(model.nq, dtype=bool)
     for spec in scene.specs:
         if spec.kind != "object":
             continue
@@ -118,21 +128,23 @@ def placed_objects(problem: Problem) -> list[Placed] | None:
             continue
         joint = model.joints[jid]
         at = slice(joint.idx_q, joint.idx_q + 7)
-        covered[at] = True
         contact = next((c for c in rests if model.frames[c].parentJoint == jid), None)
         if contact is None:
             return None  # held or not resting at the goal
         region = regions.get(jid)
-        if region is None and _same_pose(goal.template[at], problem.q_start[at]):
-            continue
+        stays = region is None and _same_pose(goal.template[at], problem.q_start[at])
         if region is not None and region.miss(model, problem.q_start) is None:
-            if rests[contact] == _rests(problem.start_state).get(contact):
-                continue
+            stays = rests[contact] == _rests(problem.start_state).get(contact)
         geometries = tuple(
             k
             for k, g in enumerate(scene.collision.geometryObjects)
             if scene.geometry_owner[g.name] == spec.name
         )
+        if stays:  # its goal: where it stands
+            start = _rests(problem.start_state)
+            pose = problem.q_start[at].copy()
+            out.append(Placed(spec.name, jid, at, geometries, contact, start[contact], pose, None, False))
+            continue
         pose = None if region is not None else goal.template[at].copy()
         out.append(Placed(spec.name, jid, at, geometries, contact, rests[contact], pose, region))
     return out
@@ -168,7 +180,10 @@ class SequencedPlanner:
         self.robot_free = ~objects & ~locked  # a move's goal leaves the robot anywhere
         self._graphs: dict[tuple, ConstraintGraph] = {}  # per object moved: the graph of its moves
         self.start = ProjectionStart(problem.scene)
+        self._supports: dict[str, dict] = {}  # per object: the surfaces it may rest on (_surfaces)
         self._moved: list[Placed] = []  # the object of each move made
+        self._waits: dict[Placed, Placed] = {}  # an object put aside -> the one it stood in front of
+        self._hits: dict[str, list[Placed]] = {}  # per object: what its failed moves kept colliding with
         self.grippers = {g.gripper for state in problem.graph.states for g in state.grasps}
 
     # -- the plan ------------------------------------------------------------------------------------------
@@ -177,7 +192,7 @@ class SequencedPlanner:
         t0 = time.perf_counter()
         q, state = self.problem.q_start, self.problem.start_state
         segments, runs, moves = [], [], []
-        remaining, holding = list(self.placed), None
+        remaining, holding = [p for p in self.placed if p.moves], None
         solved, diagnosis, last = True, None, None
         while remaining and solved:
             options = self._next(q, state, remaining, holding)
@@ -191,6 +206,8 @@ class SequencedPlanner:
                 placed = options[0].placed
                 options = self.buffer_moves(q, state, placed, remaining, None)
                 last = self._plan_move(q, state, options, holding, False, t0, runs, moves)
+            if last is None and self._in_way(options):
+                continue  # the next step puts aside what the search kept hitting
             if last is None:
                 last = self._whole(q, state, t0, runs)  # the whole task's search from here on
                 moves.append({"object": "*", "to": "goal", "solved": last.solved, **_times(last)})
@@ -200,6 +217,10 @@ class SequencedPlanner:
                 self._moved.append(move.placed)
                 if move.kind == "hold":
                     holding = (move.placed, move.transition.target.grasps[0])
+                elif move.kind == "buffer" and move.placed not in remaining:
+                    remaining.append(move.placed)  # out of the way for now, back to its goal later
+                if move.freeing is not None:
+                    self._waits[move.placed] = move.freeing  # not back before what it stood in front of
                 elif move.kind == "goal":
                     remaining.remove(move.placed)
                     holding = None if holding and holding[0] is move.placed else holding
@@ -246,6 +267,8 @@ class SequencedPlanner:
                 moves.append(_move_stats(move, result))
                 if result.solved:
                     return move, result
+                if move.kind == "goal" and budget == FIRST_BUDGET and self._hit(move.placed, result):
+                    return None  # it keeps hitting another object: that one is put aside first
             budget *= 2
         return None
 
@@ -292,6 +315,8 @@ class SequencedPlanner:
             regions, free[placed.at] = (placed.region,), True
         if move.kind == "goal":
             rests[placed.contact] = placed.surface
+        elif move.surface is not None:
+            rests[placed.contact] = move.surface
         target = self._state_for(grasps, rests)
         return None if target is None else Goal(target, template, free, regions)
 
@@ -302,12 +327,22 @@ class SequencedPlanner:
         stands in front of it); else (a cycle) one that stands on another's goal, held by a hand while
         another one is free, else to buffer poses (of the first two such objects)."""
         held = holding[0] if holding else None
+        waiting = {p for p, o in self._waits.items() if o in remaining}
         ready = [
             Move(p, "goal", p.pose)
             for p in ([held] if held is not None else []) + [p for p in remaining if p is not held]
-            if p.pose is None or not self._blockers(q, p, p.pose, held)
+            if p not in waiting and (p.pose is None or not self._blockers(q, p, p.pose, held))
         ]
         if ready:
+            first = ready[0].placed
+            ahead = self._hits.get(first.name) or self.obstructers(q, state, first, held, self.rng)
+            for _ in range(len(self.placed)):  # what stands in front of what stands in front...
+                if not ahead:
+                    break
+                further = self.obstructers(q, state, ahead[0], held, self.rng)
+                if not further:
+                    return self.buffer_moves(q, state, ahead[0], remaining, held, first) + ready
+                first, ahead = ahead[0], further
             return ready
         resting = [p for p in remaining if p is not held]
         blocking = [p for p in resting if any(p in self._blockers(q, o, o.pose, held) for o in remaining)]
@@ -319,8 +354,46 @@ class SequencedPlanner:
                     return holds
         return [m for placed in blocking[:2] for m in self.buffer_moves(q, state, placed, remaining, held)]
 
-    def buffer_moves(self, q, state: State, placed: Placed, remaining: list[Placed], held) -> list[Move]:
-        return [Move(placed, "buffer", pose) for pose in self._buffers(q, state, placed, remaining, held)]
+    def buffer_moves(
+        self, q, state: State, placed: Placed, remaining: list[Placed], held, freeing: Placed | None = None
+    ) -> list[Move]:
+        """Moves of `placed` to buffer poses (_buffers; `freeing`: the object it stands in front of)."""
+        return [
+            Move(placed, "buffer", pose, surface=surface, freeing=freeing)
+            for pose, surface in self._buffers(q, state, placed, remaining, held, freeing)
+        ]
+
+    def _hit(self, placed: Placed, result: PlanResult) -> bool:
+        """Whether the failed search of a move of `placed` collided HITS times or more with another resting
+        object not yet recorded (the failure report's blocked-by pairs): it is then recorded as in the way."""
+        owner, counts = self.problem.scene.geometry_owner, {}
+        others = {o.name: o for o in self.placed if o is not placed}
+        for tally in (result.diagnosis or {}).get("transitions", ()):
+            for pair, n in tally.get("blocked_by", {}).items():
+                for name in {owner.get(g.strip()) for g in pair.split(" / ")}:
+                    if name in others:
+                        counts[name] = counts.get(name, 0) + n
+        known = self._hits.get(placed.name, [])
+        fresh = [others[n] for n in sorted(counts, key=lambda n: -counts[n]) if counts[n] >= HITS]
+        fresh = [o for o in fresh if o not in known]
+        self._hits[placed.name] = fresh + known
+        return bool(fresh)
+
+    def _in_way(self, options: list[Move]) -> bool:
+        """Whether the first option's object has something recorded in its way (_hit) to put aside."""
+        return bool(options) and options[0].kind == "goal" and bool(self._hits.get(options[0].placed.name))
+
+    def obstructers(self, q, state: State, placed: Placed, held, rng) -> list[Placed]:
+        """The other objects in the way of every grasp of `placed` as q poses it (the robot or the object
+        collides with them on each try, GRASP_TRIES per way of grasping), most often first; none when a try
+        works or nothing else is in the way."""
+        keep = self._held_grasp(state, held)
+        seen: dict[str, int] = {}
+        for transition in self._graph(placed, keep, state).transitions[state.name]:
+            if transition.kind == "grasp" and self._feasible(q, transition, rng=rng, seen=seen):
+                return []
+        owner = {o.name: o for o in self.placed if o is not placed and o is not held}
+        return [owner[n] for n in sorted(seen, key=lambda n: -seen[n]) if n in owner]
 
     def _blockers(self, q: np.ndarray, placed: Placed, pose: np.ndarray, held: Placed | None) -> list[Placed]:
         """The other resting objects (as q poses them) that `placed` at `pose` would collide with."""
@@ -360,31 +433,35 @@ class SequencedPlanner:
         return any(self._feasible(there, t, standing) for t in grasps)
 
     def _buffers(
-        self, q: np.ndarray, state: State, placed: Placed, remaining: list[Placed], held: Placed | None
-    ) -> list[np.ndarray]:
-        """Up to BUFFER_TRIES poses for `placed` on the surface it rests on, turned as it is, that a gripper
-        can grasp: clear of every other resting object where it stands and (the remaining ones) where it
-        goes, those CLEARANCE clear first, then the nearest to where the object stands plus to where it
-        goes."""
-        surface = _rests(state)[placed.contact]
-        polygon = next(
-            c.polygon
-            for c in state.constraints + state.leaf_constraints
-            if getattr(c, "polygon", None) is not None
-            and (c.object_frame, c.surface_frame) == (placed.contact, surface)
+        self,
+        q: np.ndarray,
+        state: State,
+        placed: Placed,
+        remaining: list[Placed],
+        held: Placed | None,
+        freeing: Placed | None = None,
+    ) -> list[tuple[np.ndarray, int]]:
+        """Up to BUFFER_TRIES (pose, surface frame) for `placed` on the surfaces it may rest on, turned on
+        each as it is on its own, that a gripper can grasp: clear of every other resting object where it
+        stands and (the remaining ones) where it goes, out of the way of grasping `freeing` (the object it
+        stands in front of, if any), those CLEARANCE clear first, then the nearest to where it stands plus to
+        where it goes."""
+        here_surface = _rests(state)[placed.contact]
+        surfaces = self._surfaces(placed)
+        _, _, yaw = RestRegion(placed.name, "", placed.root, placed.contact, here_surface, None).where(
+            self.model, q
         )
-        region = RestRegion(placed.name, "", placed.root, placed.contact, surface, polygon)
-        x, y, yaw = region.where(self.model, q)
-        region, here = replace(region, yaw=yaw), np.array([x, y])
-        goal = here
-        if placed.pose is not None:  # where its goal pose is in the surface's frame
-            there = q.copy()
-            there[placed.at] = placed.pose
-            goal = np.array(region.where(self.model, there)[:2])
+        regions = [
+            RestRegion(placed.name, "", placed.root, placed.contact, f, polygon, yaw=yaw)
+            for f, polygon in surfaces.items()
+        ]
+        here = q[placed.at][:3]
+        goal = placed.pose[:3] if placed.pose is not None and freeing is None else here
         standing = [o for o in self.placed if o is not placed and o is not held]
         going = [o for o in remaining if o is not placed and o.pose is not None]
         scored = []
-        for _ in range(BUFFER_DRAWS):
+        for k in range(BUFFER_DRAWS):
+            region = regions[k % len(regions)]
             test = q.copy()
             region.draw(self.model, test, self.rng)
             if not self.checker.free(test, state.allowed_contacts):
@@ -395,41 +472,75 @@ class SequencedPlanner:
             clearance = min(self._clearance(test, placed, standing), self._clearance(ahead, placed, going))
             if clearance <= 0.0:
                 continue
-            xy = np.array(region.where(self.model, test)[:2])
-            cost = float(np.linalg.norm(xy - here) + np.linalg.norm(xy - goal))
-            scored.append((clearance < CLEARANCE, cost, test))
-        scored.sort(key=lambda s: (s[0], s[1]))
+            xyz = test[placed.at][:3]
+            cost = float(np.linalg.norm(xyz - here) + np.linalg.norm(xyz - goal))
+            scored.append((clearance < CLEARANCE, cost, k, test, region.frame))
+        scored.sort(key=lambda s: s[:3])
         keep = self._held_grasp(state, held)
-        grasps = [t for t in self._graph(placed, keep, state).transitions[state.name] if t.kind == "grasp"]
         out = []
-        for _, _, test in scored[:BUFFER_CHECKS]:
-            if any(self._feasible(test, t) for t in grasps):
-                out.append(test[placed.at].copy())
-                if len(out) == BUFFER_TRIES:
-                    break
+        for _, _, _, test, surface in scored[:BUFFER_CHECKS]:
+            rests = {c: f for c, f in _rests(state).items() if c != placed.contact}
+            there = self._state_for(state.grasps, rests | {placed.contact: surface})
+            if there is None:
+                continue
+            graph = self._graph(placed, keep, there)
+            grasps = [t for t in graph.transitions[there.name] if t.kind == "grasp"]
+            if not any(self._feasible(test, t) for t in grasps):
+                continue
+            if freeing is not None and self.obstructers(test, there, freeing, held, self.rng):
+                continue
+            out.append((test[placed.at].copy(), surface))
+            if len(out) == BUFFER_TRIES:
+                break
         return out
+
+    def _surfaces(self, placed: Placed) -> dict[int, object]:
+        """surface frame -> support polygon of every surface the graph lets `placed` rest on."""
+        if placed.name not in self._supports:
+            found = {}
+            for st in self.problem.graph.states:
+                for c in st.constraints + st.leaf_constraints:
+                    polygon = getattr(c, "polygon", None)
+                    if polygon is not None and c.object_frame == placed.contact:
+                        found.setdefault(c.surface_frame, polygon)
+            self._supports[placed.name] = found
+        return self._supports[placed.name]
 
     def _held_grasp(self, state: State, held: Placed | None) -> Grasp | None:
         return next((g for g in state.grasps if held is not None and g.object == held.name), None)
 
-    def _feasible(self, q: np.ndarray, transition: Transition, ignore: frozenset[str] = frozenset()) -> bool:
+    def _feasible(
+        self,
+        q: np.ndarray,
+        transition: Transition,
+        ignore: frozenset[str] = frozenset(),
+        rng: np.random.Generator | None = None,
+        seen: dict[str, int] | None = None,
+    ) -> bool:
         """Whether a try of `transition` from q works: its waypoints projected from q's leaf in turn, the
-        robot started at random (GRASP_TRIES tries), each collision-free but for the models `ignore` names
-        (objects that will have moved away)."""
+        robot started at random (GRASP_TRIES tries, drawn by `rng`, default the planner's), each
+        collision-free but for the models `ignore` names (objects that will have moved away). `seen`
+        counts, per model, the tries that collided with it."""
         owner = self.problem.scene.geometry_owner
+        rng = rng or self.rng
         for _ in range(GRASP_TRIES):
             q_prev = q
-            robot = self.start(q, sample_configuration(self.model, self.rng))
+            robot = self.start(q, sample_configuration(self.model, rng))
             for k, edge in enumerate(transition.edges):
                 cs = self.steer.constraint_set(edge.target_constraints)
                 q_next = cs.project(robot if k == 0 else q_prev, cs.rhs_from(q_prev))
                 if q_next is None:
                     break
-                pairs = self.checker.colliding_pairs(q_next, edge.allowed_contacts) if ignore else None
-                if ignore and any(owner[a] not in ignore and owner[b] not in ignore for a, b in pairs):
-                    break
-                if not ignore and not self.checker.free(q_next, edge.allowed_contacts):
-                    break
+                if not ignore and seen is None:
+                    if not self.checker.free(q_next, edge.allowed_contacts):
+                        break
+                else:
+                    pairs = self.checker.colliding_pairs(q_next, edge.allowed_contacts)
+                    if seen is not None:
+                        for name in {owner[g] for pair in pairs for g in pair}:
+                            seen[name] = seen.get(name, 0) + 1
+                    if any(owner[a] not in ignore and owner[b] not in ignore for a, b in pairs):
+                        break
                 q_prev = q_next
             else:
                 return True

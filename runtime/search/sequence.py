@@ -112,9 +112,9 @@ def placed_objects(problem: Problem) -> list[Placed] | None:
     if goal.state.grasps:
         return None
     rests = _rests(goal.state)
-    objects = {model.getJointId(f"{spec.name}/root_joint") for spec in scene.specs if spec.kind == "object"}
     for surface in (*rests.values(), *_rests(problem.start_state).values()):
-        if _below(model, model.frames[surface].parentJoint, objects):
+        joint = model.frames[surface].parentJoint
+        if joint > 0 and scene.owner_kind(model.names[joint]) == "object":
             return None  # something rests on an object (a stack, a drawer): the order is not a placement's
     regions = {r.root: r for r in goal.regions}
     out = []
@@ -649,15 +649,6 @@ def _from(problem: Problem, q: np.ndarray, state: State, goal: Goal) -> Problem:
 def _rests(state: State) -> dict[int, int]:
     """contact frame -> surface frame of every object resting in `state`."""
     return {c.rest[0]: c.rest[1] for c in state.constraints + state.leaf_constraints if c.rest is not None}
-
-
-def _below(model: pin.Model, joint: int, roots: set[int]) -> bool:
-    """Whether `joint` is one of `roots` or below one."""
-    while joint > 0:
-        if joint in roots:
-            return True
-        joint = model.parents[joint]
-    return False
 
 
 def _same_pose(a: np.ndarray, b: np.ndarray) -> bool:

@@ -10,7 +10,11 @@ importing the affordance files of bench/problems/affordances (and specs/affordan
 - `ur5_swap` (N = 2, 3): the UR5 moves N objects round N spots with one gripper: each must be put down
   somewhere else first (non-monotonic: a temporary placement);
 - `baxter_handover` (N = 1..3): N bars start on a table at Baxter's left, out of the right arm's reach, and
-  end on a table at its right, out of the left arm's: each must be handed over.
+  end on a table at its right, out of the left arm's: each must be handed over;
+- `ur5_shelf` (N = 1..3): N cartons stand in a row from the front to the back of a cubby open at the front
+  only, each taken from the side only; the one at the back goes onto the table, the others end where they
+  stand: each carton in front blocks the grasp of the ones behind it, so it is put down elsewhere first and
+  put back after (non-monotonic: 2N - 1 pick-and-places at the fewest).
 
     python -m bench.families write [DIR]      # every family and N (default: bench/problems/families)
     python -m bench.families measure --seeds 20 --time-limit 60 --hpp /work/venv-bench/bin/python \\
@@ -75,6 +79,12 @@ TRAY_SPOTS = [(0.05, -0.06), (0.05, 0.06), (-0.05, -0.06), (-0.05, 0.06)]
 ROW = [(-0.1, -0.2), (-0.1, -0.05), (-0.1, 0.1), (-0.1, 0.25)]
 # Bars on the side tables (table frame: x along the world's y, y along the world's -x): 10 cm apart.
 BAR_SPOTS = [0.0, -0.1, 0.1]
+# The shelf's row on cubby.floor (cubby at (0, 0.62), open towards the UR5 at its -y): the back spot first,
+# then 10 cm nearer the front each; the cartons face the opening (yaw 90 deg: their x, the approach, points
+# into the cubby). The back carton's goal on table.top: world (0.6, -0.2), its x turned 30 deg from the
+# world's x (about the direction from the UR5's base).
+SHELF_ROW = [(0.0, 0.1), (0.0, 0.0), (0.0, -0.1)]
+SHELF_GOAL = "table.top at (0.1, -0.2) yaw -30 deg"
 
 
 @dataclass(frozen=True)
@@ -176,6 +186,23 @@ def baxter_handover(n: int, rel) -> str:
     return _task(title, imports, f"{BAXTER_SCENE}\n{tables}", start, goal, "baxter")
 
 
+def ur5_shelf(n: int, rel) -> str:
+    cartons = [f"carton{k + 1}" for k in range(n)]  # carton1 at the front, carton{n} at the back
+    imports = _import(rel, (SPECS_AFFORDANCES / "ur5.yaml", None), (AFFORDANCES / "table.yaml", None))
+    imports += _import(rel, (AFFORDANCES / "cubby.yaml", None))
+    imports += _import(rel, *((AFFORDANCES / "carton.yaml", c) for c in cartons))
+    title = (
+        f"# bench/families.py ur5_shelf N = {n}: {n} carton(s) in a row from the front (carton1) to the back of a\n"
+        f"# cubby open at the front only; the back one goes onto the table, the others end where they stand:\n"
+        f"# each carton in front blocks the grasp of those behind, so it is put down elsewhere and put back.\n"
+    )
+    spots = [f"cubby.floor at {_xy(SHELF_ROW[n - 1 - k])} yaw 90 deg" for k in range(n)]
+    start = [f"{c} on {spot}" for c, spot in zip(cartons, spots, strict=True)]
+    goal = [*start[:-1], f"{cartons[-1]} on {SHELF_GOAL}"]
+    scene = f"{UR5_SCENE}\n    table at (0.5, 0, 0)\n    cubby at (0, 0.62, 0)"
+    return _task(title, imports, scene, start, goal, "ur5")
+
+
 def _spot(p: tuple[float, float]) -> str:
     """A box's spot: `(x, y) yaw -90 deg`, the objects turned as they were measured (docs/scale.md) before
     `yaw 0` lined an object's x up with its surface's (it lined up the contact polygon's first edge)."""
@@ -194,6 +221,7 @@ FAMILIES = {
         Family("ur5_chain", (2, 3), ur5_chain, "a UR5 moves N boxes each onto the next one's spot"),
         Family("ur5_swap", (2, 3), ur5_swap, "a UR5 rotates N boxes round N spots (one gripper)"),
         Family("baxter_handover", (1, 2, 3), baxter_handover, "Baxter hands N bars from left to right"),
+        Family("ur5_shelf", (1, 2, 3), ur5_shelf, "a UR5 takes the back one of N cartons off a shelf"),
     )
 }
 

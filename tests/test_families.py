@@ -57,3 +57,47 @@ def test_the_curves_count_a_run_without_a_verified_plan_at_the_time_limit():
     assert (one["n"], one["verified"], one["runs"], one["median_s"], one["growth"]) == (1, 2, 2, 2.0, None)
     assert (two["verified"], two["median_s"], two["growth"]) == (1, 31.0, 15.5)  # (2 + 60) / 2, over 2.0
     assert two["p90_s"] == pytest.approx(2.0 + 0.9 * 58.0)
+
+
+def _fixed_to_the_hand(scene, q: np.ndarray, handle: str, other: str) -> list[str]:
+    """The robot's collision geometries that the grasp of `handle` puts in a fixed pose (those on the joint
+    its gripper's frame hangs on: the wrist's last link, the fingers, the palm) which collide, in that pose,
+    with object `other` where it stands in `q`: whatever the arm's other joints do."""
+    import coal
+    import pinocchio as pin
+
+    model, geometry = scene.model, scene.collision
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q)
+    gripper = model.frames[scene.frame_id("ur5/gripper:gripper")]
+    hand_joint = data.oMf[scene.frame_id(handle)] * gripper.placement.inverse()  # the wrist joint's pose
+    hits = []
+    for g in geometry.geometryObjects:
+        if g.parentJoint != gripper.parentJoint:
+            continue
+        for o in geometry.geometryObjects:
+            if o.name.startswith(f"{other}/"):
+                result = coal.CollisionResult()
+                coal.collide(
+                    g.geometry,
+                    coal.Transform3s(hand_joint * g.placement),
+                    o.geometry,
+                    coal.Transform3s(data.oMi[o.parentJoint] * o.placement),
+                    coal.CollisionRequest(),
+                    result,
+                )
+                if result.isCollision():
+                    hits.append(g.name)
+    return hits
+
+
+def test_a_shelf_carton_cannot_be_grasped_while_the_one_in_front_stands():
+    """ur5_shelf's non-monotonicity by geometry: the carton's one handle fixes the hand's pose (6 rows), and in
+    the grasp of each carton but the front one the wrist's last link (5.5-9 cm behind the handle) intersects
+    the carton 10 cm in front; the front carton's grasp is clear of those behind."""
+    problem = compile_task(str(COMMITTED / "ur5_shelf_3.task"), visuals=False).problem
+    q = problem.q_start
+    assert _fixed_to_the_hand(problem.scene, q, "carton3/handle:side", "carton2")
+    assert _fixed_to_the_hand(problem.scene, q, "carton2/handle:side", "carton1")
+    assert not _fixed_to_the_hand(problem.scene, q, "carton1/handle:side", "carton2")
+    assert not _fixed_to_the_hand(problem.scene, q, "carton2/handle:side", "carton3")

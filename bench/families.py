@@ -24,10 +24,11 @@ importing the affordance files of bench/problems/affordances (and specs/affordan
 `measure` plans each family's task for each N with every seed in one process (compiled once), verifies every
 plan as `plan verify` does (a plan that does not verify counts as unsolved), appends a JSON line per run to
 `--runs` (a run already there is skipped: an interrupted measurement resumes), and stops a family at the first
-N that solves fewer than half of its seeds. With `--hpp PYTHON` (an interpreter with pyhpp), HPP's Baxter boxes
-(bench/hpp/baxter_boxes.py) run beside for `--hpp-seeds` seeds. The report: per solver, family and N, verified
-runs, the median and 90th percentile of the planning time (an unsolved run counted at the limit) and the
-median's growth over N - 1's, as a markdown table and a PNG (one panel per family, log time).
+N that solves fewer than half of its seeds (`--sizes` measures the N it names, whatever they solve). With
+`--hpp PYTHON` (an interpreter with pyhpp), HPP's Baxter boxes (bench/hpp/baxter_boxes.py) run beside for
+`--hpp-seeds` seeds. The report: per solver, family and N, verified runs, the median and 90th percentile of
+the planning time (an unsolved run counted at the limit), the median's growth over N - 1's and the median
+grasp events of the verified plans, as a markdown table and a PNG (one panel per family, log time).
 """
 
 from __future__ import annotations
@@ -244,6 +245,7 @@ def measure_one(task: Path, seeds: list[int], time_limit: float):
     yields a row per seed as it ends: solved, verified, the planning time (an unsolved or unverified run
     counts at the limit)."""
     import leafwise
+    from leafwise.runtime.search.optimize import grasp_changes
 
     t0 = time.perf_counter()
     compiled = leafwise.compile_task(str(task), visuals=False)
@@ -266,6 +268,7 @@ def measure_one(task: Path, seeds: list[int], time_limit: float):
             "cpu_s": cpu_s,
             "iterations": stats["iterations"],
             "nodes": stats.get("nodes"),
+            "grasps": grasp_changes(result.segments)[0] if verified else None,  # the plan's grasp events
             "compile_s": compile_s,
             "load": os.getloadavg()[0],
         }
@@ -308,7 +311,8 @@ def _done(runs: Path) -> list[dict]:
 def measure(args) -> None:
     """Every family and N (each compiled once, planned with every seed in this process), HPP's Baxter boxes
     beside them; rows appended to the runs file (a run already there is not run again). A family stops growing
-    at the first N where fewer than half of its seeds solve (a larger one would only time out)."""
+    at the first N where fewer than half of its seeds solve (a larger one would only time out), unless
+    `args.sizes` names the N to measure."""
     runs = Path(args.runs)
     runs.parent.mkdir(parents=True, exist_ok=True)
     rows = _done(runs)
@@ -316,7 +320,8 @@ def measure(args) -> None:
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
     with tempfile.TemporaryDirectory() as work, runs.open("a", encoding="utf-8") as log:
         for name in args.families.split(","):
-            for n in FAMILIES[name].sizes:
+            sizes = FAMILIES[name].sizes if args.sizes is None else [int(n) for n in args.sizes.split(",")]
+            for n in sizes:
                 todo = [s for s in seeds if ("leafwise", name, n, s) not in have]
                 if todo:
                     task = write(name, n, Path(work))
@@ -326,7 +331,7 @@ def measure(args) -> None:
                         rows.append(row)
                         print(f"leafwise {name} N={n} seed {row['seed']}: {_outcome(row)}", file=sys.stderr)
                 done = [r for r in rows if (r["solver"], r["family"], r["n"]) == ("leafwise", name, n)]
-                if sum(r["verified"] for r in done) * 2 < len(done):
+                if args.sizes is None and sum(r["verified"] for r in done) * 2 < len(done):
                     break
         if args.hpp:
             for n in FAMILIES["baxter_boxes"].sizes:
@@ -349,7 +354,8 @@ def _outcome(row: dict) -> str:
 
 def curves(rows: list[dict], time_limit: float) -> list[dict]:
     """Per solver, family and N: runs, verified plans, the median and 90th percentile of the planning time
-    (a run without a verified plan counted at the time limit), and the median's growth from N - 1."""
+    (a run without a verified plan counted at the time limit), the medians of the iterations, CPU time and
+    grasp events (of the verified plans), and the median time's growth from N - 1."""
     out = []
     keys = sorted({(r["solver"], r["family"], r["n"]) for r in rows})
     for solver, family, n in keys:
@@ -367,6 +373,7 @@ def curves(rows: list[dict], time_limit: float) -> list[dict]:
                 "p90_s": float(np.percentile(times, 90)),
                 "iterations": _median([r.get("iterations") for r in these]),
                 "cpu_s": _median([r.get("cpu_s") for r in these]),
+                "grasps": _median([r.get("grasps") for r in these]),
                 "load": (min(loads), max(loads)),
             }
         )
@@ -392,14 +399,14 @@ def _fmt(value, spec: str) -> str:
 def table(cs: list[dict]) -> str:
     lines = [
         "| solver | family | N | verified | median [s] | 90th pct [s] | median / N-1's | median iterations "
-        "| median CPU [s] | load (1 min) |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---|",
+        "| median CPU [s] | median grasps | load (1 min) |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|",
     ]
     for c in cs:
         lines.append(
             f"| {c['solver']} | {c['family']} | {c['n']} | {c['verified']}/{c['runs']} | {c['median_s']:.2f} | "
             f"{c['p90_s']:.2f} | {_fmt(c['growth'], '.2f')} | {_fmt(c['iterations'], '.0f')} | "
-            f"{_fmt(c['cpu_s'], '.2f')} | {c['load'][0]:.1f}-{c['load'][1]:.1f} |"
+            f"{_fmt(c['cpu_s'], '.2f')} | {_fmt(c['grasps'], '.0f')} | {c['load'][0]:.1f}-{c['load'][1]:.1f} |"
         )
     return "\n".join(lines) + "\n"
 
@@ -486,6 +493,7 @@ def main(argv: list[str] | None = None) -> int:
     for name, helptext in (("measure", "plan every family and N, then report"), ("report", "report only")):
         m = sub.add_parser(name, help=helptext)
         m.add_argument("--families", default=",".join(FAMILIES), help="comma-separated (default: all)")
+        m.add_argument("--sizes", help="comma-separated N to measure, past any that fails (default: all)")
         m.add_argument("--seeds", type=int, default=20)
         m.add_argument("--first-seed", type=int, default=1)
         m.add_argument("--time-limit", type=float, default=60.0, help="[s] per run")

@@ -101,13 +101,19 @@ def _import(rel: Callable[[Path], str], *items: tuple[Path, str | None]) -> str:
     return "".join(f"import {part}\n" for part in parts)
 
 
-def _task(title: str, imports: str, scene: str, start: list[str], goal: list[str], robot: str) -> str:
+def _task(
+    title: str, imports: str, scene: str, start: list[str], goal: list[str], robot: str, allow: tuple = ()
+) -> str:
     """A family's .task text: `title` (comment lines), the imports, the scene's lines then the objects'
-    `start` statements, the `goal` statements with the robot left free, the planner block."""
+    `start` statements, the `goal` statements with the robot left free, a placements block of the `allow`
+    rules (`* on table.top`) if any, the planner block."""
     rests = ["\n".join(f"    {line}" for line in lines) for lines in (start, goal)]
+    placements = "".join(f"    allow {rule}\n" for rule in allow)
     return (
         f"{title}{imports}\nscene {{\n{scene}\n{rests[0]}\n}}\n\n"
-        f"goal {{\n{rests[1]}\n    {robot} free\n}}\n\n{PLANNER}"
+        f"goal {{\n{rests[1]}\n    {robot} free\n}}\n\n"
+        + (f"placements {{\n{placements}}}\n\n" if allow else "")
+        + PLANNER
     )
 
 
@@ -195,13 +201,15 @@ def ur5_shelf(n: int, rel) -> str:
     title = (
         f"# bench/families.py ur5_shelf N = {n}: {n} carton(s) in a row from the front (carton1) to the back of a\n"
         f"# cubby open at the front only; the back one goes onto the table, the others end where they stand:\n"
-        f"# each carton in front blocks the grasp of those behind, so it is put down elsewhere and put back.\n"
+        f"# each carton in front blocks the grasp of those behind, so it is put down elsewhere (on the table or\n"
+        f"# aside in the cubby) and put back.\n"
     )
     spots = [f"cubby.floor at {_xy(SHELF_ROW[n - 1 - k])} yaw 90 deg" for k in range(n)]
     start = [f"{c} on {spot}" for c, spot in zip(cartons, spots, strict=True)]
     goal = [*start[:-1], f"{cartons[-1]} on {SHELF_GOAL}"]
     scene = f"{UR5_SCENE}\n    table at (0.5, 0, 0)\n    cubby at (0, 0.62, 0)"
-    return _task(title, imports, scene, start, goal, "ur5")
+    # a carton in front may be put down on the table on the way (by default only where it starts and ends)
+    return _task(title, imports, scene, start, goal, "ur5", allow=("* on table.top",))
 
 
 def _spot(p: tuple[float, float]) -> str:

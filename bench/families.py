@@ -10,7 +10,11 @@ importing the affordance files of bench/problems/affordances (and specs/affordan
 - `ur5_swap` (N = 2, 3): the UR5 moves N objects round N spots with one gripper: each must be put down
   somewhere else first (non-monotonic: a temporary placement);
 - `baxter_handover` (N = 1..3): N bars start on a table at Baxter's left, out of the right arm's reach, and
-  end on a table at its right, out of the left arm's: each must be handed over.
+  end on a table at its right, out of the left arm's: each must be handed over;
+- `ur5_shelf` (N = 1..3): N cartons stand in a row from the front to the back of a cubby open at the front
+  only, each taken from the side only; the one at the back goes onto the table, the others end where they
+  stand: each carton in front blocks the grasp of the ones behind it, so it is put down elsewhere first and
+  put back after (non-monotonic: 2N - 1 pick-and-places at the fewest).
 
     python -m bench.families write [DIR]      # every family and N (default: bench/problems/families)
     python -m bench.families measure --seeds 20 --time-limit 60 --hpp /work/venv-bench/bin/python \\
@@ -20,10 +24,11 @@ importing the affordance files of bench/problems/affordances (and specs/affordan
 `measure` plans each family's task for each N with every seed in one process (compiled once), verifies every
 plan as `plan verify` does (a plan that does not verify counts as unsolved), appends a JSON line per run to
 `--runs` (a run already there is skipped: an interrupted measurement resumes), and stops a family at the first
-N that solves fewer than half of its seeds. With `--hpp PYTHON` (an interpreter with pyhpp), HPP's Baxter boxes
-(bench/hpp/baxter_boxes.py) run beside for `--hpp-seeds` seeds. The report: per solver, family and N, verified
-runs, the median and 90th percentile of the planning time (an unsolved run counted at the limit) and the
-median's growth over N - 1's, as a markdown table and a PNG (one panel per family, log time).
+N that solves fewer than half of its seeds (`--sizes` measures the N it names, whatever they solve). With
+`--hpp PYTHON` (an interpreter with pyhpp), HPP's Baxter boxes (bench/hpp/baxter_boxes.py) run beside for
+`--hpp-seeds` seeds. The report: per solver, family and N, verified runs, the median and 90th percentile of
+the planning time (an unsolved run counted at the limit), the median's growth over N - 1's and the median
+grasp events of the verified plans, as a markdown table and a PNG (one panel per family, log time).
 """
 
 from __future__ import annotations
@@ -75,6 +80,12 @@ TRAY_SPOTS = [(0.05, -0.06), (0.05, 0.06), (-0.05, -0.06), (-0.05, 0.06)]
 ROW = [(-0.1, -0.2), (-0.1, -0.05), (-0.1, 0.1), (-0.1, 0.25)]
 # Bars on the side tables (table frame: x along the world's y, y along the world's -x): 10 cm apart.
 BAR_SPOTS = [0.0, -0.1, 0.1]
+# The shelf's row on cubby.floor (cubby at (0, 0.62), open towards the UR5 at its -y): the back spot first,
+# then 10 cm nearer the front each; the cartons face the opening (yaw 90 deg: their x, the approach, points
+# into the cubby). The back carton's goal on table.top: world (0.6, -0.2), its x turned 30 deg from the
+# world's x (about the direction from the UR5's base).
+SHELF_ROW = [(0.0, 0.1), (0.0, 0.0), (0.0, -0.1)]
+SHELF_GOAL = "table.top at (0.1, -0.2) yaw -30 deg"
 
 
 @dataclass(frozen=True)
@@ -90,13 +101,19 @@ def _import(rel: Callable[[Path], str], *items: tuple[Path, str | None]) -> str:
     return "".join(f"import {part}\n" for part in parts)
 
 
-def _task(title: str, imports: str, scene: str, start: list[str], goal: list[str], robot: str) -> str:
+def _task(
+    title: str, imports: str, scene: str, start: list[str], goal: list[str], robot: str, allow: tuple = ()
+) -> str:
     """A family's .task text: `title` (comment lines), the imports, the scene's lines then the objects'
-    `start` statements, the `goal` statements with the robot left free, the planner block."""
+    `start` statements, the `goal` statements with the robot left free, a placements block of the `allow`
+    rules (`* on table.top`) if any, the planner block."""
     rests = ["\n".join(f"    {line}" for line in lines) for lines in (start, goal)]
+    placements = "".join(f"    allow {rule}\n" for rule in allow)
     return (
         f"{title}{imports}\nscene {{\n{scene}\n{rests[0]}\n}}\n\n"
-        f"goal {{\n{rests[1]}\n    {robot} free\n}}\n\n{PLANNER}"
+        f"goal {{\n{rests[1]}\n    {robot} free\n}}\n\n"
+        + (f"placements {{\n{placements}}}\n\n" if allow else "")
+        + PLANNER
     )
 
 
@@ -176,6 +193,25 @@ def baxter_handover(n: int, rel) -> str:
     return _task(title, imports, f"{BAXTER_SCENE}\n{tables}", start, goal, "baxter")
 
 
+def ur5_shelf(n: int, rel) -> str:
+    cartons = [f"carton{k + 1}" for k in range(n)]  # carton1 at the front, carton{n} at the back
+    imports = _import(rel, (SPECS_AFFORDANCES / "ur5.yaml", None), (AFFORDANCES / "table.yaml", None))
+    imports += _import(rel, (AFFORDANCES / "cubby.yaml", None))
+    imports += _import(rel, *((AFFORDANCES / "carton.yaml", c) for c in cartons))
+    title = (
+        f"# bench/families.py ur5_shelf N = {n}: {n} carton(s) in a row from the front (carton1) to the back of a\n"
+        f"# cubby open at the front only; the back one goes onto the table, the others end where they stand:\n"
+        f"# each carton in front blocks the grasp of those behind, so it is put down elsewhere (on the table or\n"
+        f"# aside in the cubby) and put back.\n"
+    )
+    spots = [f"cubby.floor at {_xy(SHELF_ROW[n - 1 - k])} yaw 90 deg" for k in range(n)]
+    start = [f"{c} on {spot}" for c, spot in zip(cartons, spots, strict=True)]
+    goal = [*start[:-1], f"{cartons[-1]} on {SHELF_GOAL}"]
+    scene = f"{UR5_SCENE}\n    table at (0.5, 0, 0)\n    cubby at (0, 0.62, 0)"
+    # a carton in front may be put down on the table on the way (by default only where it starts and ends)
+    return _task(title, imports, scene, start, goal, "ur5", allow=("* on table.top",))
+
+
 def _spot(p: tuple[float, float]) -> str:
     """A box's spot: `(x, y) yaw -90 deg`, the objects turned as they were measured (docs/scale.md) before
     `yaw 0` lined an object's x up with its surface's (it lined up the contact polygon's first edge)."""
@@ -194,6 +230,7 @@ FAMILIES = {
         Family("ur5_chain", (2, 3), ur5_chain, "a UR5 moves N boxes each onto the next one's spot"),
         Family("ur5_swap", (2, 3), ur5_swap, "a UR5 rotates N boxes round N spots (one gripper)"),
         Family("baxter_handover", (1, 2, 3), baxter_handover, "Baxter hands N bars from left to right"),
+        Family("ur5_shelf", (1, 2, 3), ur5_shelf, "a UR5 takes the back one of N cartons off a shelf"),
     )
 }
 
@@ -216,6 +253,7 @@ def measure_one(task: Path, seeds: list[int], time_limit: float):
     yields a row per seed as it ends: solved, verified, the planning time (an unsolved or unverified run
     counts at the limit)."""
     import leafwise
+    from leafwise.runtime.search.optimize import grasp_changes
 
     t0 = time.perf_counter()
     compiled = leafwise.compile_task(str(task), visuals=False)
@@ -238,6 +276,7 @@ def measure_one(task: Path, seeds: list[int], time_limit: float):
             "cpu_s": cpu_s,
             "iterations": stats["iterations"],
             "nodes": stats.get("nodes"),
+            "grasps": grasp_changes(result.segments)[0] if verified else None,  # the plan's grasp events
             "compile_s": compile_s,
             "load": os.getloadavg()[0],
         }
@@ -280,7 +319,8 @@ def _done(runs: Path) -> list[dict]:
 def measure(args) -> None:
     """Every family and N (each compiled once, planned with every seed in this process), HPP's Baxter boxes
     beside them; rows appended to the runs file (a run already there is not run again). A family stops growing
-    at the first N where fewer than half of its seeds solve (a larger one would only time out)."""
+    at the first N where fewer than half of its seeds solve (a larger one would only time out), unless
+    `args.sizes` names the N to measure."""
     runs = Path(args.runs)
     runs.parent.mkdir(parents=True, exist_ok=True)
     rows = _done(runs)
@@ -288,7 +328,8 @@ def measure(args) -> None:
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
     with tempfile.TemporaryDirectory() as work, runs.open("a", encoding="utf-8") as log:
         for name in args.families.split(","):
-            for n in FAMILIES[name].sizes:
+            sizes = FAMILIES[name].sizes if args.sizes is None else [int(n) for n in args.sizes.split(",")]
+            for n in sizes:
                 todo = [s for s in seeds if ("leafwise", name, n, s) not in have]
                 if todo:
                     task = write(name, n, Path(work))
@@ -298,7 +339,7 @@ def measure(args) -> None:
                         rows.append(row)
                         print(f"leafwise {name} N={n} seed {row['seed']}: {_outcome(row)}", file=sys.stderr)
                 done = [r for r in rows if (r["solver"], r["family"], r["n"]) == ("leafwise", name, n)]
-                if sum(r["verified"] for r in done) * 2 < len(done):
+                if args.sizes is None and sum(r["verified"] for r in done) * 2 < len(done):
                     break
         if args.hpp:
             for n in FAMILIES["baxter_boxes"].sizes:
@@ -321,7 +362,8 @@ def _outcome(row: dict) -> str:
 
 def curves(rows: list[dict], time_limit: float) -> list[dict]:
     """Per solver, family and N: runs, verified plans, the median and 90th percentile of the planning time
-    (a run without a verified plan counted at the time limit), and the median's growth from N - 1."""
+    (a run without a verified plan counted at the time limit), the medians of the iterations, CPU time and
+    grasp events (of the verified plans), and the median time's growth from N - 1."""
     out = []
     keys = sorted({(r["solver"], r["family"], r["n"]) for r in rows})
     for solver, family, n in keys:
@@ -339,6 +381,7 @@ def curves(rows: list[dict], time_limit: float) -> list[dict]:
                 "p90_s": float(np.percentile(times, 90)),
                 "iterations": _median([r.get("iterations") for r in these]),
                 "cpu_s": _median([r.get("cpu_s") for r in these]),
+                "grasps": _median([r.get("grasps") for r in these]),
                 "load": (min(loads), max(loads)),
             }
         )
@@ -364,14 +407,14 @@ def _fmt(value, spec: str) -> str:
 def table(cs: list[dict]) -> str:
     lines = [
         "| solver | family | N | verified | median [s] | 90th pct [s] | median / N-1's | median iterations "
-        "| median CPU [s] | load (1 min) |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---|",
+        "| median CPU [s] | median grasps | load (1 min) |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|",
     ]
     for c in cs:
         lines.append(
             f"| {c['solver']} | {c['family']} | {c['n']} | {c['verified']}/{c['runs']} | {c['median_s']:.2f} | "
             f"{c['p90_s']:.2f} | {_fmt(c['growth'], '.2f')} | {_fmt(c['iterations'], '.0f')} | "
-            f"{_fmt(c['cpu_s'], '.2f')} | {c['load'][0]:.1f}-{c['load'][1]:.1f} |"
+            f"{_fmt(c['cpu_s'], '.2f')} | {_fmt(c['grasps'], '.0f')} | {c['load'][0]:.1f}-{c['load'][1]:.1f} |"
         )
     return "\n".join(lines) + "\n"
 
@@ -458,6 +501,7 @@ def main(argv: list[str] | None = None) -> int:
     for name, helptext in (("measure", "plan every family and N, then report"), ("report", "report only")):
         m = sub.add_parser(name, help=helptext)
         m.add_argument("--families", default=",".join(FAMILIES), help="comma-separated (default: all)")
+        m.add_argument("--sizes", help="comma-separated N to measure, past any that fails (default: all)")
         m.add_argument("--seeds", type=int, default=20)
         m.add_argument("--first-seed", type=int, default=1)
         m.add_argument("--time-limit", type=float, default=60.0, help="[s] per run")

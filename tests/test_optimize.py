@@ -91,9 +91,9 @@ def test_a_regrasp_to_another_ik_branch_is_replaced_by_the_second_grasp_alone():
     assert report.ok, report.problems
 
 
-def test_the_cap_is_overshot_by_one_step_at_most(monkeypatch):
-    """The cap read on a clock of work (1 ms per collision check and per TOPP-RA estimate, the optimiser's
-    steps): the optimiser stops within one step of it, and the plan it returns still verifies."""
+def _on_a_clock_of_work(monkeypatch) -> dict:
+    """The optimiser's cap read on a clock of work (1 ms per collision check and per TOPP-RA estimate, its
+    steps) instead of the wall: {"used": the clock's reading when it returned}, filled by each plan."""
     work = {"estimates": 0, "used": None}
     estimate = timing.duration
 
@@ -102,10 +102,10 @@ def test_the_cap_is_overshot_by_one_step_at_most(monkeypatch):
         return estimate(*args)
 
     def capped(problem, segments, steer, rng, settings):
-        first = steer.checker.checks
+        first, estimates = steer.checker.checks, work["estimates"]
 
         def clock() -> float:
-            return (steer.checker.checks - first + work["estimates"]) * 1e-3
+            return (steer.checker.checks - first + work["estimates"] - estimates) * 1e-3
 
         out = optimize(problem, segments, steer, rng, settings, clock=clock)
         work["used"] = clock()
@@ -113,6 +113,13 @@ def test_the_cap_is_overshot_by_one_step_at_most(monkeypatch):
 
     monkeypatch.setattr(timing, "duration", counted)
     monkeypatch.setattr(solution_module, "optimize", capped)
+    return work
+
+
+def test_the_cap_is_overshot_by_one_step_at_most(monkeypatch):
+    """On a clock of work, the optimiser stops within one step of the cap, and the plan it returns still
+    verifies."""
+    work = _on_a_clock_of_work(monkeypatch)
     cap = 0.2  # 200 steps: the detour is removed, the boundaries' shortcuts are cut short
     compiled = _compiled().with_settings(seed=REGRASP_SEED, optimize=cap)
     result = ConstrainedRRT(compiled.problem, compiled.settings).solve()
@@ -121,6 +128,18 @@ def test_the_cap_is_overshot_by_one_step_at_most(monkeypatch):
     data = plan_to_json(compiled.problem, result, str(DOOR), compiled.resolved.text, REGRASP_SEED)
     report = verify_plan(data, compiled.problem)
     assert report.ok, report.problems
+
+
+def test_two_regrasps_to_other_ik_branches_are_removed_early_in_the_cap(monkeypatch):
+    """UR5 door seed 13 grasps the handle three times. The straight motions are tried first (the moved
+    regrasp needs no more), so 0.3 s of work removes both cycles; trying RRT-Connect in the leaf first, which
+    cannot join two IK branches, spent the door's whole 1 s cap (3/3 then: one of the two misses)."""
+    _on_a_clock_of_work(monkeypatch)
+    compiled = _compiled().with_settings(seed=13, optimize=0.3)
+    result = ConstrainedRRT(compiled.problem, compiled.settings).solve()
+    stats = result.stats["optimize"]
+    assert (stats["grasps_before"], stats["releases_before"]) == (3, 3)
+    assert (stats["grasps_after"], stats["releases_after"]) == (1, 1) == grasp_changes(result.segments)
 
 
 def test_the_route_with_fewest_grasp_changes_between_two_states_is_found():

@@ -2,8 +2,9 @@
 
 1. Detours: where the plan is twice in the same leaf of a state with a loop edge (a box picked, put down
    and picked again with the same grasp; a grasp and a release achieving nothing), the motion between is
-   replaced by one inside that leaf (leaf_connect.py: the straight motion, else an RRT-Connect in the leaf),
-   the farthest pair first; where that fails, the original stays.
+   replaced by one inside that leaf, or the second grasp moved back to replace the first cycle (regrasp.py),
+   the farthest pair first; every pair first with straight motions only, then with an RRT-Connect in the
+   leaf (leaf_connect.py); where both fail, the original stays.
 2. Sequences: between two places in main states, where the graph has a route with fewer grasp changes than
    the plan takes (a box put down elsewhere and picked again, a handle let go and grasped again), the route
    is made again from the first and joined to the second inside its leaf (resequence.py); where that
@@ -21,6 +22,7 @@ would make the rule (docs/executable-plans.md)."""
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Callable
 
@@ -135,7 +137,17 @@ class Optimizer:
         return [(q, state, self.steer.leaf_key(state, q)) for q, state in out]
 
     def remove_detours(self, segments: list[Segment]) -> list[Segment]:
-        p, tried = 0, set()
+        """Detours removed with straight motions only (cheap: the moved regrasp mostly needs no more), then
+        with RRT-Connect in the leaf for the pairs that are left (a failing one costs the most: a UR5's
+        leaf holding the door handle is a curve per branch of its inverse kinematics, and 16 extensions
+        that cannot join two branches took 0.6-1 s of the door's 1 s cap)."""
+        for extensions in (0, ATTEMPTS):
+            segments = self._detours(segments, extensions)
+        return segments
+
+    def _detours(self, segments: list[Segment], extensions: int) -> list[Segment]:
+        connect = functools.partial(self._along, extensions=extensions)
+        p, tried, apart = 0, set(), set()
         while p < len(segments) and self.more():
             places = self._places(segments)
             replaced = False
@@ -147,11 +159,15 @@ class Optimizer:
                 if loop is None or all(s.edge is loop for s in segments[p:r]):
                     continue  # no loop edge to go by, or no detour: the shortcut's business
                 tried.add((p, r, len(segments)))
-                motion = self._connect(loop, q_p, places[r][0])
+                joined = _joined(segments, r, loop)  # r' joined to r by the plan's own loop motions
+                motion = None
+                if (p, joined, len(segments)) not in apart:  # a motion to r' would be one to r, and fails
+                    motion = self._connect(loop, q_p, places[r][0], connect)
                 if motion is None:
-                    shorter = self._regrasp(segments, places, p, r)
+                    apart.add((p, joined, len(segments)))
+                    shorter = self._regrasp(segments, places, p, r, connect)
                     if shorter is None:
-                        self.counts["detours_kept"] += 1
+                        self.counts["detours_kept"] += extensions > 0
                         continue
                     segments = shorter
                     self.counts["detours_removed"] += 1
@@ -232,11 +248,16 @@ class Optimizer:
                 break
         return None
 
-    def _regrasp(self, segments: list[Segment], places: list[tuple], p: int, r: int) -> list[Segment] | None:
+    def _regrasp(
+        self, segments: list[Segment], places: list[tuple], p: int, r: int, connect
+    ) -> list[Segment] | None:
         """Where the plan is at p and r in one state but the leaf does not connect them (another branch of
         the arm's inverse kinematics), the chain of waypoint segments into r moved back to the leaf of the
         last place a <= p in the chain's source state: segments a..r become a loop motion to the moved
-        chain, the chain, and a loop motion to r."""
+        chain, the chain, and a loop motion to r. None where a loop motion leads into r (no grasp to move:
+        the pair's other places joined to r by loop motions have their own try)."""
+        if segments[r - 1].edge.source is segments[r - 1].edge.target:
+            return None
         b = r
         while b > p and segments[b - 1].edge.source.waypoint:
             b -= 1  # b: where the chain into r starts
@@ -247,25 +268,38 @@ class Optimizer:
         loop_a, loop_r = self.graph.loop_edge(places[b][1]), self.graph.loop_edge(places[r][1])
         if a is None or loop_a is None or loop_r is None:
             return None
-        chain = move_chain(self.steer, segments[b:r], places[a][0], self._along)
+        chain = move_chain(self.steer, segments[b:r], places[a][0], connect)
         if chain is None:
             return None
-        before = self._connect(loop_a, places[a][0], chain[0].configurations[0])
-        after = None if before is None else self._connect(loop_r, chain[-1].configurations[-1], places[r][0])
+        before = self._connect(loop_a, places[a][0], chain[0].configurations[0], connect)
+        after = None
+        if before is not None:
+            after = self._connect(loop_r, chain[-1].configurations[-1], places[r][0], connect)
         if after is None:
             return None
         return segments[:a] + [Segment(loop_a, before), *chain, Segment(loop_r, after)] + segments[r:]
 
-    def _along(self, edge, rhs, qa: np.ndarray, qb: np.ndarray) -> np.ndarray | None:
+    def _along(
+        self, edge, rhs, qa: np.ndarray, qb: np.ndarray, extensions: int = ATTEMPTS
+    ) -> np.ndarray | None:
         step, weights = self.settings.step, self.problem.weights
-        return leaf_connect(self.steer, edge, rhs, qa, qb, self.rng, ATTEMPTS, step, weights, self.more)
+        return leaf_connect(self.steer, edge, rhs, qa, qb, self.rng, extensions, step, weights, self.more)
 
-    def _connect(self, loop, qa: np.ndarray, qb: np.ndarray) -> np.ndarray | None:
+    def _connect(self, loop, qa: np.ndarray, qb: np.ndarray, connect=None) -> np.ndarray | None:
+        """A motion along `loop` from `qa` to `qb` in `qa`'s leaf (`connect`: the motion's maker, `_along`
+        by default), or None."""
         cs = self.steer.constraint_set(loop.path_constraints)
         rhs = cs.rhs_from(qa)
         if not cs.satisfied(qb, rhs):
             return None  # the same leaf to the key's rounding, not to the solver's tolerance
-        return self._along(loop, rhs, qa, qb)
+        return (connect or self._along)(loop, rhs, qa, qb)
+
+
+def _joined(segments: list[Segment], r: int, loop) -> int:
+    """The first place of the run of `loop` motions that ends at place r (r itself if none ends there)."""
+    while r > 0 and segments[r - 1].edge is loop:
+        r -= 1
+    return r
 
 
 def optimize(

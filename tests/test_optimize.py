@@ -187,3 +187,20 @@ def test_a_shortcut_across_a_boundary_keeps_an_object_nobody_holds_still():
     data = plan_to_json(compiled.problem, result, str(spec), compiled.resolved.text, 3)
     report = verify_plan(data, compiled.problem)
     assert report.ok, report.problems
+
+
+def test_a_regrasp_to_another_turn_of_a_symmetric_grasp_is_made_one_grasp(monkeypatch):
+    """The Panda's cylinder, seed 12: the search grasps the cylinder with the turn about its axis at 0, sets
+    it down, grasps it again turned by -1.92 rad and carries it to its goal. Neither turn reaches both ends;
+    a turn the long way round between them does: the grasp and the last release made again with it (the
+    cylinder where the plan had it), within 1 s of work, and the plan verifies."""
+    _on_a_clock_of_work(monkeypatch)
+    spec = DOOR.parent / "panda_cylinder.task"
+    compiled = compile_task(str(spec), visuals=False).with_settings(seed=12, optimize=1.0)
+    result = ConstrainedRRT(compiled.problem, compiled.settings).solve()
+    stats = result.stats["optimize"]
+    assert (stats["grasps_before"], stats["releases_before"]) == (2, 2)
+    assert (stats["grasps_after"], stats["releases_after"]) == (1, 1) == grasp_changes(result.segments)
+    data = plan_to_json(compiled.problem, result, str(spec), compiled.resolved.text, 12)
+    report = verify_plan(data, compiled.problem)
+    assert report.ok, report.problems

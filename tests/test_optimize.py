@@ -8,13 +8,17 @@ import dataclasses
 import functools
 from pathlib import Path
 
+import numpy as np
+
 from leafwise.compiler.compile import compile_task
 from leafwise.runtime import timing
+from leafwise.runtime.constraints.solver import ConstraintSet
 from leafwise.runtime.plan.verify import verify_plan
 from leafwise.runtime.plan.writer import plan_to_json
 from leafwise.runtime.search import solution as solution_module
+from leafwise.runtime.search.leaf_connect import leaf_connect
 from leafwise.runtime.search.optimize import Optimizer, grasp_changes, optimize
-from leafwise.runtime.search.resequence import Routes
+from leafwise.runtime.search.resequence import Resequencer, Routes, event, guides
 from leafwise.runtime.search.rrt import ConstrainedRRT
 
 DOOR = Path(__file__).resolve().parents[1] / "specs" / "door.task"
@@ -204,3 +208,63 @@ def test_a_regrasp_to_another_turn_of_a_symmetric_grasp_is_made_one_grasp(monkey
     data = plan_to_json(compiled.problem, result, str(spec), compiled.resolved.text, 12)
     report = verify_plan(data, compiled.problem)
     assert report.ok, report.problems
+
+
+def _drifting(steer, monkeypatch, where: str, make):
+    """`steer`'s `where` ("path" or a ConstraintSet's "project") patched to move the door's hinge by 1e-6
+    (what a projection keeping its leaf to 1e-5 may do) in what it returns."""
+    hinge = steer.model.joints[steer.model.getJointId("door/hinge")].idx_q
+
+    def drift(q: np.ndarray) -> np.ndarray:
+        q = q.copy()
+        q[..., hinge] += 1e-6
+        return q
+
+    if where == "path":
+        real = steer.path
+
+        def path(*args, **kwargs):
+            qs, done = real(*args, **kwargs)
+            return np.vstack([qs[:1], drift(qs[1:-1]), qs[-1:]]), done
+
+        monkeypatch.setattr(steer, "path", path)
+    else:
+        real = ConstraintSet.project
+        monkeypatch.setattr(ConstraintSet, "project", lambda self, q, rhs: make(drift, real(self, q, rhs)))
+
+
+def test_a_motion_made_again_in_a_leaf_keeps_the_objects_nobody_holds(monkeypatch):
+    """The UR5 door's transit (the door not held): leaf_connect refuses a motion along which the hinge moves
+    1e-6, as plan verify would (STILL_TOL), and gives the same motion without the drift."""
+    problem = _compiled().problem
+    planner = ConstrainedRRT(problem, _compiled().settings)
+    steer, free = planner.steer, next(s for s in problem.graph.main_states() if not s.grasps)
+    loop, qa = problem.graph.loop_edge(free), problem.q_start.copy()
+    qb = qa.copy()
+    qb[steer.model.joints[steer.model.getJointId("ur5/shoulder_pan_joint")].idx_q] += 0.3
+    rhs = steer.constraint_set(loop.path_constraints).rhs_from(qa)
+
+    def connect():
+        rng = np.random.default_rng(0)
+        return leaf_connect(steer, loop, rhs, qa, qb, rng, 4, 1.0, problem.weights, lambda: True)
+
+    assert connect() is not None
+    _drifting(steer, monkeypatch, "path", None)
+    assert connect() is None
+
+
+def test_a_route_made_again_keeps_the_objects_its_edges_do_not_hold(monkeypatch):
+    """The UR5 door's grasp made again from the plan's own ends (resequence.py): its targets are refused
+    where a projection moved the hinge 1e-6 while nothing holds the door, and found without the drift."""
+    compiled, result = _optimised()
+    graph, steer = compiled.problem.graph, ConstrainedRRT(compiled.problem, compiled.settings).steer
+    marks = guides(result.segments)
+    grasp = next(
+        t for s in graph.main_states() if not s.grasps for t in graph.transitions[s.name] if event(t)[0]
+    )
+    ends = next(g for g in marks.get(event(grasp), []) if len(g) == len(grasp.edges))
+    start = next(s for s in result.segments if s.edge is grasp.edges[0]).configurations[0]
+    resequencer = Resequencer(steer, compiled.problem.scene, None)
+    assert resequencer._targets(grasp, start, None, ends, lambda: True) is not None
+    _drifting(steer, monkeypatch, "project", lambda drift, q: None if q is None else drift(q))
+    assert resequencer._targets(grasp, start, None, ends, lambda: True) is None

@@ -10,28 +10,10 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..model.coordinates import object_joints
-from ..plan.format import STILL_TOL
 from .roadmap import Segment
 from .shortcut import motion_length
 from .steering import Steering
-
-
-def _kept_still(steer: Steering, a: Segment) -> np.ndarray:
-    """The configuration coordinates of the objects `a` leaves alone (not held, not moving along it). A motion
-    that replaces the end of `a` must keep them, as plan verify checks (STILL_TOL): the projections keep a
-    leaf to 1e-5 only, and a drawer nobody holds moved 1.4 um at a boundary (box_in_drawer, seed 3)."""
-    model, qa = steer.model, a.configurations
-    held = {g.object for g in a.edge.grasps}
-    cols: list[int] = []
-    for name, joints in object_joints(steer.checker.scene).items():
-        if name in held:
-            continue
-        for j in joints:
-            at = slice(model.joints[j].idx_q, model.joints[j].idx_q + model.joints[j].nq)
-            if np.ptp(qa[:, at], axis=0).max() <= STILL_TOL / 10:
-                cols.extend(range(at.start, at.stop))
-    return np.array(cols, dtype=int)
+from .still import held_objects, keeps, still_columns
 
 
 def _both(steer: Steering, a: Segment, b: Segment):
@@ -60,7 +42,9 @@ def _across(
     if edge is None:
         return a, b
     target = steer.constraint_set(a.edge.target.constraints)
-    still = _kept_still(steer, a)
+    still = still_columns(
+        steer, held_objects(a.edge), a.configurations
+    )  # what `a` leaves alone, kept (still.py)
     took = None  # the two segments' duration [s], once a shortcut is worth timing
     for _ in range(tries):
         if not more():
@@ -72,7 +56,7 @@ def _across(
         if not target.satisfied(qb[j], target.rhs_from(qb[j])):
             continue
         piece, done = steer.path(qa[i], qb[j], edge, rhs, more)
-        if done and still.size and np.abs(piece[:, still] - qa[0, still]).max() > STILL_TOL / 10:
+        if done and not keeps(steer, piece, still, qa[0]):
             continue  # an object the first segment leaves alone would move
         if (
             done

@@ -1,7 +1,7 @@
 """A motion between two configurations of one leaf, along the state's loop edge: the straight one if it is
 free, else a small bidirectional RRT-Connect inside the leaf (every step projected on the edge's path
-constraints with the leaf's rhs), bounded by a number of extensions. The optimiser (optimize.py) uses it to
-replace a detour through other states."""
+constraints with the leaf's rhs), bounded by a number of extensions; the objects nobody holds kept still
+(still.py). The optimiser (optimize.py) uses it to replace a detour through other states."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ import pinocchio as pin
 from ..graph import Edge
 from ..model.sampling import sample_configuration
 from .steering import Steering
+from .still import held_objects, keeps, still_columns
 
 
 class _Tree:
@@ -54,9 +55,12 @@ def leaf_connect(
     more: Callable[[], bool],
 ) -> np.ndarray | None:
     """(k, nq) from `qa` to `qb` along `edge` in the leaf `rhs`, or None within `extensions` (and while
-    `more()`, the optimiser's time cap, checked before every step of every motion)."""
+    `more()`, the optimiser's time cap, checked before every step of every motion). The objects `edge` does
+    not hold and `qa` and `qb` agree on stay as at `qa` (still.py): a motion or piece that moves them is
+    refused."""
+    still = still_columns(steer, held_objects(edge), np.stack([qa, qb]))
     straight, done = steer.path(qa, qb, edge, rhs, more)
-    if done:
+    if done and keeps(steer, straight, still, qa):
         return straight
     trees = (_Tree(qa, weights), _Tree(qb, weights))
     model = steer.model
@@ -70,12 +74,12 @@ def leaf_connect(
         distance = steer.max_motion(q_near, q_rand)
         target = pin.interpolate(model, q_near, q_rand, min(1.0, step / max(distance, 1e-12)))
         piece, _ = steer.path(q_near, target, edge, rhs, more)
-        if len(piece) < 2:
+        if len(piece) < 2 or not keeps(steer, piece, still, qa):
             continue
         new = grow.add(near, piece)
         meet = other.nearest(piece[-1])
         bridge, joined = steer.path(piece[-1], other.qs[meet], edge, rhs, more)
-        if joined:
+        if joined and keeps(steer, bridge, still, qa):
             a = grow.from_root(new)
             b = other.from_root(meet)[::-1]
             path = np.vstack([a, bridge[1:-1], b])

@@ -19,6 +19,7 @@ from ..model.scene import Scene
 from .extension import ProjectionStart
 from .roadmap import Segment
 from .steering import LEAF_DIGITS, Steering
+from .still import held_objects, keeps, still_columns
 
 Connect = Callable[[Edge, tuple, np.ndarray, np.ndarray], "np.ndarray | None"]
 
@@ -163,18 +164,22 @@ class Resequencer:
         return out
 
     def _targets(self, t: Transition, q: np.ndarray, q_leaf: np.ndarray | None, starts, more) -> list | None:
-        """Each edge's target, projected from `starts` (or where the motion is) and free, or None (also once
-        `more()` is false)."""
+        """Each edge's target, projected from `starts` (or where the motion is), free, and with the objects the
+        edge does not hold where its motion starts (within still.KEEP: a projection keeps a leaf to 1e-5
+        only, and plan verify checks an unheld drawer to 1e-6), or None (also once `more()` is false)."""
         out = []
         for k, edge in enumerate(t.edges):
             if not more():
                 return None
             start = q if starts is None else starts[k]
             constraints, rhs = self._target(edge, q, q_leaf)
-            q = self.steer.constraint_set(constraints).project(start, rhs)
-            if q is None or not self.steer.checker.free(q, edge.allowed_contacts):
+            target = self.steer.constraint_set(constraints).project(start, rhs)
+            if target is None or not self.steer.checker.free(target, edge.allowed_contacts):
                 return None
-            out.append(q)
+            if not keeps(self.steer, target[None], still_columns(self.steer, held_objects(edge), q[None]), q):
+                return None
+            out.append(target)
+            q = target
         return out
 
     def _motions(self, t: Transition, q: np.ndarray, targets: list) -> list[Segment] | None:

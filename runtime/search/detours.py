@@ -4,7 +4,7 @@ and a release achieving nothing), the motion between is replaced by one inside t
 or the second grasp moved back to replace the first cycle (regrasp.py: another branch of a UR5's inverse
 kinematics); where the two leaves differ in a symmetric grasp's turn only (a level set), one grasp with a
 turn between the two replaces both. The farthest pair first; every pair first with straight motions only,
-then with an RRT-Connect in the leaf; where all fail, the original stays."""
+then with short RRT-Connects in the leaf, then longer ones; where all fail, the original stays."""
 
 from __future__ import annotations
 
@@ -70,10 +70,12 @@ class Detours:
 
     def remove(self, segments: list[Segment], attempts: int) -> list[Segment]:
         """Detours removed with straight motions only (cheap: the moved regrasp mostly needs no more), then
-        with RRT-Connect in the leaf for the pairs that are left (a failing one costs the most: a UR5's
-        leaf holding the door handle is a curve per branch of its inverse kinematics, and 16 extensions
-        that cannot join two branches took 0.6-1 s of the door's 1 s cap)."""
-        for extensions in (0, attempts):
+        with RRT-Connect in the leaf of a quarter of `attempts` extensions, then of `attempts`, for the pairs
+        that are left (a failing one costs the most: a UR5's leaf holding the door handle is a curve per
+        branch of its inverse kinematics, and 16 extensions that cannot join two branches took 0.6-1 s of
+        the door's 1 s cap; seeds 10 and 14's moved regrasp needs a short RRT-Connect, found within 1 s of
+        work with 4 extensions tried first, not with 16)."""
+        for extensions in (0, attempts // 4, attempts):
             segments = self._pass(segments, extensions)
         return segments
 

@@ -156,7 +156,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     specs = [Path(s) for s in args.specs] or PROBLEMS
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
-    t0 = time.perf_counter()
+    machine, t0 = this_machine(REPO), time.perf_counter()  # the load and the source when the run starts
     rows = [row for spec in specs for row in run_problem(spec, seeds, args.time_limit)]
     if args.csv:
         keys = list(dict.fromkeys(k for r in rows for k in r))
@@ -164,7 +164,7 @@ def main(argv: list[str] | None = None) -> int:
             writer = csv.DictWriter(f, fieldnames=keys)
             writer.writeheader()
             writer.writerows(rows)
-    print("\n".join(this_machine(REPO).lines()))
+    print("\n".join(machine.lines()))
     print(
         f"seeds {seeds[0]}-{seeds[-1]}, time limit {args.time_limit:g} s, {time.perf_counter() - t0:.0f} s in all"
     )

@@ -184,7 +184,7 @@ class Detours:
         level = tuple(c for c in places[p][1].leaf_constraints if id(c) in self.turns)
         cs = self.steer.constraint_set(level)
         first, second = cs.rhs_from(places[p][0]), cs.rhs_from(places[r][0])
-        for way, t in TURNS:
+        for way, t in TURNS if level else TURNS[:1]:  # no level set (the same grasp twice): one try
             if not self.more():
                 return None
             turns = {id(c): x + t * _way(y - x, way) for c, x, y in zip(level, first, second, strict=True)}

@@ -8,13 +8,17 @@ import dataclasses
 import functools
 from pathlib import Path
 
+import numpy as np
+
 from leafwise.compiler.compile import compile_task
 from leafwise.runtime import timing
+from leafwise.runtime.constraints.solver import ConstraintSet
 from leafwise.runtime.plan.verify import verify_plan
 from leafwise.runtime.plan.writer import plan_to_json
 from leafwise.runtime.search import solution as solution_module
+from leafwise.runtime.search.leaf_connect import leaf_connect
 from leafwise.runtime.search.optimize import Optimizer, grasp_changes, optimize
-from leafwise.runtime.search.resequence import Routes
+from leafwise.runtime.search.resequence import Resequencer, Routes, event, guides
 from leafwise.runtime.search.rrt import ConstrainedRRT
 
 DOOR = Path(__file__).resolve().parents[1] / "specs" / "door.task"
@@ -91,9 +95,9 @@ def test_a_regrasp_to_another_ik_branch_is_replaced_by_the_second_grasp_alone():
     assert report.ok, report.problems
 
 
-def test_the_cap_is_overshot_by_one_step_at_most(monkeypatch):
-    """The cap read on a clock of work (1 ms per collision check and per TOPP-RA estimate, the optimiser's
-    steps): the optimiser stops within one step of it, and the plan it returns still verifies."""
+def _on_a_clock_of_work(monkeypatch) -> dict:
+    """The optimiser's cap read on a clock of work (1 ms per collision check and per TOPP-RA estimate, its
+    steps) instead of the wall: {"used": the clock's reading when it returned}, filled by each plan."""
     work = {"estimates": 0, "used": None}
     estimate = timing.duration
 
@@ -102,10 +106,10 @@ def test_the_cap_is_overshot_by_one_step_at_most(monkeypatch):
         return estimate(*args)
 
     def capped(problem, segments, steer, rng, settings):
-        first = steer.checker.checks
+        first, estimates = steer.checker.checks, work["estimates"]
 
         def clock() -> float:
-            return (steer.checker.checks - first + work["estimates"]) * 1e-3
+            return (steer.checker.checks - first + work["estimates"] - estimates) * 1e-3
 
         out = optimize(problem, segments, steer, rng, settings, clock=clock)
         work["used"] = clock()
@@ -113,6 +117,13 @@ def test_the_cap_is_overshot_by_one_step_at_most(monkeypatch):
 
     monkeypatch.setattr(timing, "duration", counted)
     monkeypatch.setattr(solution_module, "optimize", capped)
+    return work
+
+
+def test_the_cap_is_overshot_by_one_step_at_most(monkeypatch):
+    """On a clock of work, the optimiser stops within one step of the cap, and the plan it returns still
+    verifies."""
+    work = _on_a_clock_of_work(monkeypatch)
     cap = 0.2  # 200 steps: the detour is removed, the boundaries' shortcuts are cut short
     compiled = _compiled().with_settings(seed=REGRASP_SEED, optimize=cap)
     result = ConstrainedRRT(compiled.problem, compiled.settings).solve()
@@ -121,6 +132,18 @@ def test_the_cap_is_overshot_by_one_step_at_most(monkeypatch):
     data = plan_to_json(compiled.problem, result, str(DOOR), compiled.resolved.text, REGRASP_SEED)
     report = verify_plan(data, compiled.problem)
     assert report.ok, report.problems
+
+
+def test_two_regrasps_to_other_ik_branches_are_removed_early_in_the_cap(monkeypatch):
+    """UR5 door seed 13 grasps the handle three times. The straight motions are tried first (the moved
+    regrasp needs no more), so 0.3 s of work removes both cycles; trying RRT-Connect in the leaf first, which
+    cannot join two IK branches, spent the door's whole 1 s cap (3/3 then: one of the two misses)."""
+    _on_a_clock_of_work(monkeypatch)
+    compiled = _compiled().with_settings(seed=13, optimize=0.3)
+    result = ConstrainedRRT(compiled.problem, compiled.settings).solve()
+    stats = result.stats["optimize"]
+    assert (stats["grasps_before"], stats["releases_before"]) == (3, 3)
+    assert (stats["grasps_after"], stats["releases_after"]) == (1, 1) == grasp_changes(result.segments)
 
 
 def test_the_route_with_fewest_grasp_changes_between_two_states_is_found():
@@ -168,3 +191,80 @@ def test_a_shortcut_across_a_boundary_keeps_an_object_nobody_holds_still():
     data = plan_to_json(compiled.problem, result, str(spec), compiled.resolved.text, 3)
     report = verify_plan(data, compiled.problem)
     assert report.ok, report.problems
+
+
+def test_a_regrasp_to_another_turn_of_a_symmetric_grasp_is_made_one_grasp(monkeypatch):
+    """The Panda's cylinder, seed 12: the search grasps the cylinder with the turn about its axis at 0, sets
+    it down, grasps it again turned by -1.92 rad and carries it to its goal. Neither turn reaches both ends;
+    a turn the long way round between them does: the grasp and the last release made again with it (the
+    cylinder where the plan had it), within 1 s of work, and the plan verifies."""
+    _on_a_clock_of_work(monkeypatch)
+    spec = DOOR.parent / "panda_cylinder.task"
+    compiled = compile_task(str(spec), visuals=False).with_settings(seed=12, optimize=1.0)
+    result = ConstrainedRRT(compiled.problem, compiled.settings).solve()
+    stats = result.stats["optimize"]
+    assert (stats["grasps_before"], stats["releases_before"]) == (2, 2)
+    assert (stats["grasps_after"], stats["releases_after"]) == (1, 1) == grasp_changes(result.segments)
+    data = plan_to_json(compiled.problem, result, str(spec), compiled.resolved.text, 12)
+    report = verify_plan(data, compiled.problem)
+    assert report.ok, report.problems
+
+
+def _drifting(steer, monkeypatch, where: str, make):
+    """`steer`'s `where` ("path" or a ConstraintSet's "project") patched to move the door's hinge by 1e-6
+    (what a projection keeping its leaf to 1e-5 may do) in what it returns."""
+    hinge = steer.model.joints[steer.model.getJointId("door/hinge")].idx_q
+
+    def drift(q: np.ndarray) -> np.ndarray:
+        q = q.copy()
+        q[..., hinge] += 1e-6
+        return q
+
+    if where == "path":
+        real = steer.path
+
+        def path(*args, **kwargs):
+            qs, done = real(*args, **kwargs)
+            return np.vstack([qs[:1], drift(qs[1:-1]), qs[-1:]]), done
+
+        monkeypatch.setattr(steer, "path", path)
+    else:
+        real = ConstraintSet.project
+        monkeypatch.setattr(ConstraintSet, "project", lambda self, q, rhs: make(drift, real(self, q, rhs)))
+
+
+def test_a_motion_made_again_in_a_leaf_keeps_the_objects_nobody_holds(monkeypatch):
+    """The UR5 door's transit (the door not held): leaf_connect refuses a motion along which the hinge moves
+    1e-6, as plan verify would (STILL_TOL), and gives the same motion without the drift."""
+    problem = _compiled().problem
+    planner = ConstrainedRRT(problem, _compiled().settings)
+    steer, free = planner.steer, next(s for s in problem.graph.main_states() if not s.grasps)
+    loop, qa = problem.graph.loop_edge(free), problem.q_start.copy()
+    qb = qa.copy()
+    qb[steer.model.joints[steer.model.getJointId("ur5/shoulder_pan_joint")].idx_q] += 0.3
+    rhs = steer.constraint_set(loop.path_constraints).rhs_from(qa)
+
+    def connect():
+        rng = np.random.default_rng(0)
+        return leaf_connect(steer, loop, rhs, qa, qb, rng, 4, 1.0, problem.weights, lambda: True)
+
+    assert connect() is not None
+    _drifting(steer, monkeypatch, "path", None)
+    assert connect() is None
+
+
+def test_a_route_made_again_keeps_the_objects_its_edges_do_not_hold(monkeypatch):
+    """The UR5 door's grasp made again from the plan's own ends (resequence.py): its targets are refused
+    where a projection moved the hinge 1e-6 while nothing holds the door, and found without the drift."""
+    compiled, result = _optimised()
+    graph, steer = compiled.problem.graph, ConstrainedRRT(compiled.problem, compiled.settings).steer
+    marks = guides(result.segments)
+    grasp = next(
+        t for s in graph.main_states() if not s.grasps for t in graph.transitions[s.name] if event(t)[0]
+    )
+    ends = next(g for g in marks.get(event(grasp), []) if len(g) == len(grasp.edges))
+    start = next(s for s in result.segments if s.edge is grasp.edges[0]).configurations[0]
+    resequencer = Resequencer(steer, compiled.problem.scene, None)
+    assert resequencer._targets(grasp, start, None, ends, lambda: True) is not None
+    _drifting(steer, monkeypatch, "project", lambda drift, q: None if q is None else drift(q))
+    assert resequencer._targets(grasp, start, None, ends, lambda: True) is None

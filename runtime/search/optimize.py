@@ -1,9 +1,9 @@
 """The solution's discrete shortening (LA-RRT's "less actions"), after the within-leaf shortcut:
 
-1. Detours: where the plan is twice in the same leaf of a state with a loop edge (a box picked, put down
-   and picked again with the same grasp; a grasp and a release achieving nothing), the motion between is
-   replaced by one inside that leaf (leaf_connect.py: the straight motion, else an RRT-Connect in the leaf),
-   the farthest pair first; where that fails, the original stays.
+1. Detours (detours.py): where the plan is twice in the same leaf of a state with a loop edge (a box picked,
+   put down and picked again with the same grasp; a grasp and a release achieving nothing), or in two
+   leaves that differ in a symmetric grasp's turn only, the motion between made again in one leaf; where
+   that fails, the original stays.
 2. Sequences: between two places in main states, where the graph has a route with fewer grasp changes than
    the plan takes (a box put down elsewhere and picked again, a handle let go and grasped again), the route
    is made again from the first and joined to the second inside its leaf (resequence.py); where that
@@ -30,9 +30,9 @@ import pinocchio as pin
 from .. import timing
 from ..graph import ConstraintGraph
 from .crossing import shortcut_boundaries
+from .detours import Detours, in_leaf, plan_places
 from .leaf_connect import leaf_connect
 from .problem import PlannerSettings, Problem
-from .regrasp import move_chain
 from .resequence import MovedObjects, Resequencer, Routes, changes, guides, leads
 from .roadmap import Segment
 from .shortcut import shortcut
@@ -107,6 +107,7 @@ class Optimizer:
         self.routes = Routes(problem.graph)
         self.moved = MovedObjects(problem.scene)
         self.resequencer = Resequencer(steer, problem.scene, self._along)
+        self.detours = Detours(steer, self.graph, problem.scene, self._along, self.more, self.counts)
 
     def more(self) -> bool:
         """Whether the cap leaves time for another step (checked before every step of every motion, every
@@ -115,7 +116,7 @@ class Optimizer:
 
     def run(self, segments: list[Segment]) -> list[Segment]:
         done = frozenset(id(s) for s in segments)  # shortcut inside their leaves already (solution.py)
-        segments = self.remove_detours(segments)
+        segments = self.detours.remove(segments, ATTEMPTS)
         segments = self.resequence(segments)
         if self.counts["detours_removed"] or self.counts["sequences_replaced"]:  # new motions: RRT paths
             iterations = self.settings.shortcut_iterations
@@ -127,44 +128,6 @@ class Optimizer:
 
         return shortcut_boundaries(self.steer, segments, self.rng, CROSSINGS, self.more, duration)
 
-    # -- detours -----------------------------------------------------------------------------------------
-    def _places(self, segments: list[Segment]) -> list[tuple]:
-        """(configuration, state, leaf key) before the first segment and after each one."""
-        out = [(segments[0].configurations[0], segments[0].edge.source)]
-        out += [(s.configurations[-1], s.edge.target) for s in segments]
-        return [(q, state, self.steer.leaf_key(state, q)) for q, state in out]
-
-    def remove_detours(self, segments: list[Segment]) -> list[Segment]:
-        p, tried = 0, set()
-        while p < len(segments) and self.more():
-            places = self._places(segments)
-            replaced = False
-            for r in range(len(segments), p + 1, -1):
-                q_p, state, key = places[p]
-                if places[r][1] is not state or places[r][2] != key or (p, r, len(segments)) in tried:
-                    continue
-                loop = self.graph.loop_edge(state)
-                if loop is None or all(s.edge is loop for s in segments[p:r]):
-                    continue  # no loop edge to go by, or no detour: the shortcut's business
-                tried.add((p, r, len(segments)))
-                motion = self._connect(loop, q_p, places[r][0])
-                if motion is None:
-                    shorter = self._regrasp(segments, places, p, r)
-                    if shorter is None:
-                        self.counts["detours_kept"] += 1
-                        continue
-                    segments = shorter
-                    self.counts["detours_removed"] += 1
-                    replaced = True
-                    break
-                segments = segments[:p] + [Segment(loop, motion)] + segments[r:]
-                self.counts["detours_removed"] += 1
-                replaced = True
-                break
-            if not replaced:
-                p += 1
-        return segments
-
     # -- sequences of transitions ------------------------------------------------------------------------
     def resequence(self, segments: list[Segment]) -> list[Segment]:
         """Between two main-state places p < r, where the graph has a route with fewer grasp changes than
@@ -173,7 +136,7 @@ class Optimizer:
         fails."""
         tried: set[tuple[int, int]] = set()
         while self.more():
-            places = self._places(segments)
+            places = plan_places(self.steer, segments)
             for _, _, p, r, route in self._candidates(segments, places):
                 if (p, r) in tried:
                     continue
@@ -232,40 +195,14 @@ class Optimizer:
                 break
         return None
 
-    def _regrasp(self, segments: list[Segment], places: list[tuple], p: int, r: int) -> list[Segment] | None:
-        """Where the plan is at p and r in one state but the leaf does not connect them (another branch of
-        the arm's inverse kinematics), the chain of waypoint segments into r moved back to the leaf of the
-        last place a <= p in the chain's source state: segments a..r become a loop motion to the moved
-        chain, the chain, and a loop motion to r."""
-        b = r
-        while b > p and segments[b - 1].edge.source.waypoint:
-            b -= 1  # b: where the chain into r starts
-        b -= 1
-        if b <= p or places[b][1].waypoint or segments[b].edge.source is not places[b][1]:
-            return None
-        a = next((i for i in range(p, -1, -1) if places[i][1] is places[b][1]), None)
-        loop_a, loop_r = self.graph.loop_edge(places[b][1]), self.graph.loop_edge(places[r][1])
-        if a is None or loop_a is None or loop_r is None:
-            return None
-        chain = move_chain(self.steer, segments[b:r], places[a][0], self._along)
-        if chain is None:
-            return None
-        before = self._connect(loop_a, places[a][0], chain[0].configurations[0])
-        after = None if before is None else self._connect(loop_r, chain[-1].configurations[-1], places[r][0])
-        if after is None:
-            return None
-        return segments[:a] + [Segment(loop_a, before), *chain, Segment(loop_r, after)] + segments[r:]
-
-    def _along(self, edge, rhs, qa: np.ndarray, qb: np.ndarray) -> np.ndarray | None:
+    def _along(
+        self, edge, rhs, qa: np.ndarray, qb: np.ndarray, extensions: int = ATTEMPTS
+    ) -> np.ndarray | None:
         step, weights = self.settings.step, self.problem.weights
-        return leaf_connect(self.steer, edge, rhs, qa, qb, self.rng, ATTEMPTS, step, weights, self.more)
+        return leaf_connect(self.steer, edge, rhs, qa, qb, self.rng, extensions, step, weights, self.more)
 
     def _connect(self, loop, qa: np.ndarray, qb: np.ndarray) -> np.ndarray | None:
-        cs = self.steer.constraint_set(loop.path_constraints)
-        rhs = cs.rhs_from(qa)
-        if not cs.satisfied(qb, rhs):
-            return None  # the same leaf to the key's rounding, not to the solver's tolerance
-        return self._along(loop, rhs, qa, qb)
+        return in_leaf(self.steer, loop, qa, qb, self._along)
 
 
 def optimize(

@@ -183,6 +183,7 @@ class SequencedPlanner:
         self._supports: dict[str, dict] = {}  # per object: the surfaces it may rest on (_surfaces)
         self._moved: list[Placed] = []  # the object of each move made
         self._waits: dict[Placed, Placed] = {}  # an object put aside -> the one it stood in front of
+        self._stopped_for_hit = False  # the last move stopped to put aside what it kept hitting
         self._hits: dict[str, list[Placed]] = {}  # per object: what its failed moves kept colliding with
         self.grippers = {g.gripper for state in problem.graph.states for g in state.grasps}
 
@@ -206,7 +207,8 @@ class SequencedPlanner:
                 placed = options[0].placed
                 options = self.buffer_moves(q, state, placed, remaining, None)
                 last = self._plan_move(q, state, options, holding, False, t0, runs, moves)
-            if last is None and self._in_way(options):
+            if last is None and self._stopped_for_hit:
+                self._stopped_for_hit = False
                 continue  # the next step puts aside what the search kept hitting
             if last is None:
                 last = self._whole(q, state, t0, runs)  # the whole task's search from here on
@@ -267,7 +269,8 @@ class SequencedPlanner:
                 moves.append(_move_stats(move, result))
                 if result.solved:
                     return move, result
-                if move.kind == "goal" and budget == FIRST_BUDGET and self._hit(move.placed, result):
+                if move.kind == "goal" and budget == FIRST_BUDGET and self._hit(move.placed, result, state):
+                    self._stopped_for_hit = True
                     return None  # it keeps hitting another object: that one is put aside first
             budget *= 2
         return None
@@ -335,7 +338,9 @@ class SequencedPlanner:
         ]
         if ready:
             first = ready[0].placed
-            ahead = self._hits.get(first.name) or self.obstructers(q, state, first, held, self.rng)
+            standing = _rests(state)
+            hits = [o for o in self._hits.get(first.name, []) if o.contact in standing]
+            ahead = hits or self.obstructers(q, state, first, held, self.rng)
             for _ in range(len(self.placed)):  # what stands in front of what stands in front...
                 if not ahead:
                     break
@@ -363,11 +368,12 @@ class SequencedPlanner:
             for pose, surface in self._buffers(q, state, placed, remaining, held, freeing)
         ]
 
-    def _hit(self, placed: Placed, result: PlanResult) -> bool:
+    def _hit(self, placed: Placed, result: PlanResult, state: State) -> bool:
         """Whether the failed search of a move of `placed` collided HITS times or more with another resting
         object not yet recorded (the failure report's blocked-by pairs): it is then recorded as in the way."""
         owner, counts = self.problem.scene.geometry_owner, {}
-        others = {o.name: o for o in self.placed if o is not placed}
+        standing = _rests(state)
+        others = {o.name: o for o in self.placed if o is not placed and o.contact in standing}
         for tally in (result.diagnosis or {}).get("transitions", ()):
             for pair, n in tally.get("blocked_by", {}).items():
                 for name in {owner.get(g.strip()) for g in pair.split(" / ")}:
@@ -378,10 +384,6 @@ class SequencedPlanner:
         fresh = [o for o in fresh if o not in known]
         self._hits[placed.name] = fresh + known
         return bool(fresh)
-
-    def _in_way(self, options: list[Move]) -> bool:
-        """Whether the first option's object has something recorded in its way (_hit) to put aside."""
-        return bool(options) and options[0].kind == "goal" and bool(self._hits.get(options[0].placed.name))
 
     def obstructers(self, q, state: State, placed: Placed, held, rng) -> list[Placed]:
         """The other objects in the way of every grasp of `placed` as q poses it (the robot or the object

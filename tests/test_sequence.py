@@ -71,7 +71,10 @@ def test_one_gripper_breaks_a_cycle_with_a_buffer_pose():
 
 
 def test_the_same_seed_gives_the_same_plan(baxter_2):
-    a, b = _plan(baxter_2, seed=2), _plan(baxter_2, seed=2)
+    """The moves' budgets are iterations, not seconds: the same seed, the same plan, however busy the machine
+    (the optimiser is off here: its cap is a time, which a loaded machine reaches sooner)."""
+    unoptimised = baxter_2.with_settings(optimize=0.0)
+    a, b = _plan(unoptimised, seed=2), _plan(unoptimised, seed=2)
     assert len(a.segments) == len(b.segments)
     for x, y in zip(a.segments, b.segments, strict=True):
         assert x.edge is y.edge and (x.configurations == y.configurations).all()

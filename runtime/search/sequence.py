@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 import time
+import weakref
 from dataclasses import dataclass, replace
 
 import coal
@@ -111,8 +112,8 @@ def placed_objects(problem: Problem) -> list[Placed] | None:
     model = scene.model
     if goal.state.grasps:
         return None
-    rests = _rests(goal.state)
-    for surface in (*rests.values(), *_rests(problem.start_state).values()):
+    rests, start = _rests(goal.state), _rests(problem.start_state)
+    for surface in (*rests.values(), *start.values()):
         joint = model.frames[surface].parentJoint
         if joint > 0 and scene.owner_kind(model.names[joint]) == "object":
             return None  # something rests on an object (a stack, a drawer): the order is not a placement's
@@ -134,14 +135,13 @@ def placed_objects(problem: Problem) -> list[Placed] | None:
         region = regions.get(jid)
         stays = region is None and _same_pose(goal.template[at], problem.q_start[at])
         if region is not None and region.miss(model, problem.q_start) is None:
-            stays = rests[contact] == _rests(problem.start_state).get(contact)
+            stays = rests[contact] == start.get(contact)
         geometries = tuple(
             k
             for k, g in enumerate(scene.collision.geometryObjects)
             if scene.geometry_owner[g.name] == spec.name
         )
         if stays:  # its goal: where it stands
-            start = _rests(problem.start_state)
             pose = problem.q_start[at].copy()
             out.append(Placed(spec.name, jid, at, geometries, contact, start[contact], pose, None, False))
             continue
@@ -168,18 +168,12 @@ class SequencedPlanner:
         self.rng = np.random.default_rng(settings.seed)  # buffer poses, then the polishing's draws
         self.data = self.model.createData()
         self.geometry_data = pin.GeometryData(problem.scene.collision)
-        objects = np.zeros(self.model.nq, dtype=bool)
-        for spec in problem.scene.specs:
-            if spec.kind == "object":
-                for name, idx_q, nq, _ in problem.scene.joints():
-                    if name.startswith(spec.prefix):
-                        objects[idx_q : idx_q + nq] = True
+        self.start = ProjectionStart(problem.scene)
         locked = np.zeros(self.model.nq, dtype=bool)
         for at in problem.graph.locked_coordinates():
             locked[at] = True
-        self.robot_free = ~objects & ~locked  # a move's goal leaves the robot anywhere
+        self.robot_free = ~self.start.object_mask & ~locked  # a move's goal leaves the robot anywhere
         self._graphs: dict[tuple, ConstraintGraph] = {}  # per object moved: the graph of its moves
-        self.start = ProjectionStart(problem.scene)
         self._supports: dict[str, dict] = {}  # per object: the surfaces it may rest on (_surfaces)
         self._moved: list[Placed] = []  # the object of each move made
         self._waits: dict[Placed, Placed] = {}  # an object put aside -> the one it stood in front of
@@ -649,8 +643,16 @@ def _from(problem: Problem, q: np.ndarray, state: State, goal: Goal) -> Problem:
 
 
 def _rests(state: State) -> dict[int, int]:
-    """contact frame -> surface frame of every object resting in `state`."""
-    return {c.rest[0]: c.rest[1] for c in state.constraints + state.leaf_constraints if c.rest is not None}
+    """contact frame -> surface frame of every object resting in `state` (a copy, read once per state: the
+    graph cuts and state lookups read every state of graphs of thousands)."""
+    found = _REST_ITEMS.get(state)
+    if found is None:
+        constraints = state.constraints + state.leaf_constraints
+        found = _REST_ITEMS[state] = tuple(c.rest for c in constraints if c.rest is not None)
+    return dict(found)
+
+
+_REST_ITEMS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # State -> its rests (_rests)
 
 
 def _same_pose(a: np.ndarray, b: np.ndarray) -> bool:

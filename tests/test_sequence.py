@@ -78,3 +78,43 @@ def test_the_same_seed_gives_the_same_plan(baxter_2):
     assert len(a.segments) == len(b.segments)
     for x, y in zip(a.segments, b.segments, strict=True):
         assert x.edge is y.edge and (x.configurations == y.configurations).all()
+
+
+def test_a_grasp_keeps_the_arm_that_holds_on_where_it_is(baxter_2):
+    """The right hand grasping box2 while the left keeps box1: the projection starts the left arm where it
+    is (not drawn at random) and the right arm from the draw; a loop and a first grasp start all from it."""
+    from leafwise.runtime.search.extension import ProjectionStart
+
+    problem = baxter_2.problem
+    model, start = problem.scene.model, ProjectionStart(problem.scene)
+    graph = baxter_2.graph
+
+    def arm(side: str) -> set[int]:
+        return {
+            i
+            for j in model.joints[1:]
+            if model.names[j.id].startswith(f"baxter/{side}_") and j.nq
+            for i in range(j.idx_q, j.idx_q + j.nq)
+        }
+
+    both = next(
+        t
+        for ts in graph.transitions.values()
+        for t in ts
+        if t.kind == "grasp"
+        and len(t.source.grasps) == 1
+        and t.source.grasps[0].gripper.endswith("l_gripper")
+        and t.source.grasps[0].object == "box1"
+        and len(t.target.grasps) == 2
+    )
+    kept = set(map(int, start.kept_mask(both).nonzero()[0]))
+    assert arm("left") <= kept and not kept & arm("right")
+    first = next(t for t in graph.transitions[problem.start_state.name] if t.kind == "grasp")
+    loop = next(t for ts in graph.transitions.values() for t in ts if t.source is t.target and t.source.grasps)
+    assert not start.kept_mask(first).any() and not start.kept_mask(loop).any()
+    q_near, q_rand = problem.q_start, problem.q_start + 0.1
+    begin = start(q_near, q_rand, both)
+    at = sorted(kept)
+    assert (begin[at] == q_near[at]).all()
+    right = sorted(arm("right"))
+    assert (begin[right] == q_rand[right]).all()

@@ -63,9 +63,8 @@ def check_feasibility(problem: Problem, tries: int = TRIES, seed: int = 0) -> Fe
             tally = Tally(where, state.name, transition.name, transition.kind, steps=len(transition.edges))
             for k in range(tries):
                 q0 = sources[k % len(sources)]
-                _try(
-                    transition, q0, start(q0, sample_configuration(steer.model, rng)), steer, attempts, tally
-                )
+                q_rand = sample_configuration(steer.model, rng)
+                _try(transition, q0, start(q0, q_rand, transition), steer, attempts, tally)
             out.append(tally)
     return Feasibility(attempts.goal_tries, out)
 

@@ -54,6 +54,9 @@ MOVE_SHARE = 0.25  # the share of the time left a move may take before the whole
 FIRST_BUDGET = 100  # [iterations] a move's first search, doubled each round its options all fail (in
 # iterations, not seconds: the same seed then gives the same plan on a busy machine; a move of one object
 # took 1 to 200 iterations, a median of 10, on the families of bench/families.py)
+# goal configurations a move draws at first, besides the robot where the move starts (its goal leaves the robot
+# free: on Baxter's 2 boxes, 20 seeds, 0.55 s of CPU against 0.61 s with the task's 4)
+MOVE_GOAL_SAMPLES = 1
 GRASP_TRIES = (
     10  # per way of grasping: projections that tell whether a pose can be grasped (1 in 4 to 10 work)
 )
@@ -282,7 +285,13 @@ class SequencedPlanner:
         `budget` iterations (None: those left); kept in `runs`."""
         seed = int(np.random.SeedSequence((self.settings.seed, len(runs))).generate_state(1)[0])
         iterations = max(0, min(self._iterations(runs), budget or self.settings.max_iterations))
-        settings = replace(self.settings, seed=seed, time_limit=max(0.0, limit), max_iterations=iterations)
+        settings = replace(
+            self.settings,
+            seed=seed,
+            time_limit=max(0.0, limit),
+            max_iterations=iterations,
+            goal_samples=min(self.settings.goal_samples, MOVE_GOAL_SAMPLES),
+        )
         self.observer.on_stage(problem)
         offset = sum(int(r.stats.get("iterations", 0)) for r in runs)
         result = ConstrainedRRT(problem, settings, _Later(self.observer, offset), self.steer).search()
@@ -399,17 +408,23 @@ class SequencedPlanner:
         return [o for o in others if self._clearance(test, placed, [o]) <= 0.0]
 
     def _holds(self, q: np.ndarray, state: State, placed: Placed, remaining: list[Placed]) -> list[Move]:
-        """Moves that grasp `placed` with one hand and keep it: one per grasp a try finds feasible whose
-        hand leaves another that grasps each other remaining object where it stands and where it goes."""
-        out = []
+        """The move that grasps `placed` with one hand and keeps it: the first grasp a try finds feasible
+        whose hand leaves another that grasps each other remaining object where it stands and where it goes
+        (none: the caller's buffers; the checks of a second hold cost as much as its move, and one that
+        fails falls back to a buffer anyway)."""
+        others = [o for o in remaining if o is not placed]
+        free_hands: dict[str, bool] = {}  # per hand: whether another one grasps the others (_other_hand)
         for transition in self._graph(placed, None, state).transitions[state.name]:
             if transition.kind != "grasp" or len(transition.target.grasps) != 1:
                 continue
             hand = transition.target.grasps[0].gripper
-            others = [o for o in remaining if o is not placed]
-            if self._feasible(q, transition) and all(self._other_hand(q, state, o, hand) for o in others):
-                out.append(Move(placed, "hold", transition=transition))
-        return out
+            if free_hands.get(hand) is False or not self._feasible(q, transition):
+                continue
+            if hand not in free_hands:
+                free_hands[hand] = all(self._other_hand(q, state, o, hand) for o in others)
+            if free_hands[hand]:
+                return [Move(placed, "hold", transition=transition)]
+        return []
 
     def _other_hand(self, q: np.ndarray, state: State, placed: Placed, hand: str) -> bool:
         """Whether a gripper but `hand` grasps `placed` where it stands and at its goal pose (a region:
@@ -521,7 +536,7 @@ class SequencedPlanner:
         rng = rng or self.rng
         for _ in range(GRASP_TRIES):
             q_prev = q
-            robot = self.start(q, sample_configuration(self.model, rng))
+            robot = self.start(q, sample_configuration(self.model, rng), transition)
             for k, edge in enumerate(transition.edges):
                 cs = self.steer.constraint_set(edge.target_constraints)
                 q_next = cs.project(robot if k == 0 else q_prev, cs.rhs_from(q_prev))

@@ -118,3 +118,20 @@ def test_a_grasp_keeps_the_arm_that_holds_on_where_it_is(baxter_2):
     assert (begin[at] == q_near[at]).all()
     right = sorted(arm("right"))
     assert (begin[right] == q_rand[right]).all()
+
+
+def test_an_object_a_hold_found_graspable_is_not_tested_again(baxter_2, monkeypatch):
+    """The hold's checks found box2 graspable by the other hand with nothing resting moved since: the move
+    of box2 that follows does not test its grasps for obstructions again (each test costs projections)."""
+    tested = []
+    original = SequencedPlanner.obstructers
+
+    def obstructers(self, q, state, placed, held, rng):
+        tested.append(placed.name)
+        return original(self, q, state, placed, held, rng)
+
+    monkeypatch.setattr(SequencedPlanner, "obstructers", obstructers)
+    result = _plan(baxter_2, seed=1)
+    kinds = [(m["object"], m["to"]) for m in result.stats["sequence"] if m["solved"]]
+    assert kinds[0] == ("box1", "hold")
+    assert "box2" not in tested

@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from ..graph import Transition
+from ..graph import ConstraintGraph, Transition
 from ..model.collision import CollisionChecker
 from ..model.sampling import sample_configuration
 from .diagnosis import Attempts, diagnose
@@ -92,21 +92,7 @@ class ConstrainedRRT:
         self._prepare()
 
     def _prepare(self) -> None:
-        """Build every edge's and state's constraint set and every broadphase before the search, as HPP's
-        graph initialize builds its solvers: solve() then times the search alone. A graph of more than
-        PREPARE_EDGES edges is left to build them when first used: most of a large graph is never visited
-        (Baxter with 10 boxes: 1711 edges, 4.7 s to prepare them all, 0.5 s for 30 iterations)."""
-        graph = self.problem.graph
-        if len(graph.edges) > PREPARE_EDGES:
-            return
-        for edge in graph.edges:
-            for constraints in (edge.path_constraints, edge.target_constraints):
-                self.steer.constraint_set(constraints)
-            self.checker.prepare(edge.allowed_contacts)
-        for state in graph.states:
-            self.steer.constraint_set(state.leaf_constraints)
-            self.steer.constraint_set(state.constraints + state.leaf_constraints)
-            self.checker.prepare(state.allowed_contacts)
+        prepare(self.problem.graph, self.steer)
 
     # -- the loop ----------------------------------------------------------------------------------------
     def solve(self) -> PlanResult:
@@ -195,3 +181,20 @@ class ConstrainedRRT:
         tree = self.trees[START]
         self.counters["join_progress"] += 1
         self.forest.add(tree, parent, segment.configurations[-1], tree.nodes[parent].state, [segment])
+
+
+def prepare(graph: ConstraintGraph, steer: Steering) -> None:
+    """Build every edge's and state's constraint set and every broadphase of `graph` before the search, as
+    HPP's graph initialize builds its solvers: the search is then timed alone. A graph of more than
+    PREPARE_EDGES edges is left to build them when first used: most of a large graph is never visited
+    (Baxter with 10 boxes: 1711 edges, 4.7 s to prepare them all, 0.5 s for 30 iterations)."""
+    if len(graph.edges) > PREPARE_EDGES:
+        return
+    for edge in graph.edges:
+        for constraints in (edge.path_constraints, edge.target_constraints):
+            steer.constraint_set(constraints)
+        steer.checker.prepare(edge.allowed_contacts)
+    for state in graph.states:
+        steer.constraint_set(state.leaf_constraints)
+        steer.constraint_set(state.constraints + state.leaf_constraints)
+        steer.checker.prepare(state.allowed_contacts)

@@ -38,7 +38,7 @@ from .observer import Observer
 from .planner import PlanResult
 from .problem import Goal, PlannerSettings, Problem
 from .region import RestRegion
-from .rrt import ConstrainedRRT
+from .rrt import ConstrainedRRT, prepare
 from .solution import finish
 from .steering import Steering
 
@@ -103,7 +103,7 @@ def sequence_planner(problem: Problem, settings: PlannerSettings, observer: Obse
     if len(moving) < MIN_OBJECTS:  # one object: a sequence only when another stands in its way
         q, state = problem.q_start, problem.start_state
         if not planner.obstructers(q, state, moving[0], None, np.random.default_rng(settings.seed)):
-            return ConstrainedRRT(problem, settings, observer)
+            return ConstrainedRRT(problem, settings, observer, planner.steer)  # its sets built already
     return planner
 
 
@@ -168,6 +168,8 @@ class SequencedPlanner:
         self.model = problem.scene.model
         self.checker = CollisionChecker(problem.scene)
         self.steer = Steering(self.model, self.checker)
+        prepare(problem.graph, self.steer)  # as the whole-task search does, before the clock starts: the
+        # moves' searches, on parts of the graph, then find their constraint sets and broadphases built
         self.rng = np.random.default_rng(settings.seed)  # buffer poses, then the polishing's draws
         self.data = self.model.createData()
         self.geometry_data = pin.GeometryData(problem.scene.collision)
@@ -182,6 +184,9 @@ class SequencedPlanner:
         self._waits: dict[Placed, Placed] = {}  # an object put aside -> the one it stood in front of
         self._stopped_for_hit = False  # the last move stopped to put aside what it kept hitting
         self._hits: dict[str, list[Placed]] = {}  # per object: what its failed moves kept colliding with
+        # objects a hand was found to grasp with the other resting objects where they stand now (a hold's
+        # checks): nothing resting is in their way until something else is put down (_next)
+        self._graspable: set[Placed] = set()
         self.grippers = {g.gripper for state in problem.graph.states for g in state.grasps}
 
     # -- the plan ------------------------------------------------------------------------------------------
@@ -214,6 +219,8 @@ class SequencedPlanner:
             else:
                 move, last = last
                 self._moved.append(move.placed)
+                if move.kind != "hold":
+                    self._graspable.clear()  # an object put down may stand in the way of a grasp now
                 if move.kind == "hold":
                     holding = (move.placed, move.transition.target.grasps[0])
                 elif move.kind == "buffer" and move.placed not in remaining:
@@ -343,7 +350,9 @@ class SequencedPlanner:
             first = ready[0].placed
             standing = _rests(state)
             hits = [o for o in self._hits.get(first.name, []) if o.contact in standing]
-            ahead = hits or self.obstructers(q, state, first, held, self.rng)
+            ahead = hits or (
+                [] if first in self._graspable else self.obstructers(q, state, first, held, self.rng)
+            )
             for _ in range(len(self.placed)):  # what stands in front of what stands in front...
                 if not ahead:
                     break
@@ -423,6 +432,7 @@ class SequencedPlanner:
             if hand not in free_hands:
                 free_hands[hand] = all(self._other_hand(q, state, o, hand) for o in others)
             if free_hands[hand]:
+                self._graspable.update(others)
                 return [Move(placed, "hold", transition=transition)]
         return []
 

@@ -135,3 +135,15 @@ def test_an_object_a_hold_found_graspable_is_not_tested_again(baxter_2, monkeypa
     kinds = [(m["object"], m["to"]) for m in result.stats["sequence"] if m["solved"]]
     assert kinds[0] == ("box1", "hold")
     assert "box2" not in tested
+
+
+def test_an_object_no_hand_carries_all_the_way_is_relayed_through_a_placement():
+    """Baxter swaps a box and a cylinder across the table: the right arm grasps the cylinder where it stands,
+    only the left reaches its goal, so the cylinder is put down where both reach (no single hand's move to
+    its goal was found in its first round) and the left hand takes it from there."""
+    compiled = leafwise.compile_task(str(ROOT / "bench" / "problems" / "baxter_relay.task"), visuals=False)
+    result = _plan(compiled, seed=1)
+    moves = [(m["object"], m["to"], m["solved"]) for m in result.stats["sequence"]]
+    failed = moves.index(("can", "goal", False))
+    assert moves[failed + 1] == ("can", "buffer", True)
+    assert moves[-1][2] and {o for o, to, ok in moves if to == "goal" and ok} == {"box", "can"}

@@ -183,6 +183,9 @@ class SequencedPlanner:
         self._moved: list[Placed] = []  # the object of each move made
         self._waits: dict[Placed, Placed] = {}  # an object put aside -> the one it stood in front of
         self._stopped_for_hit = False  # the last move stopped to put aside what it kept hitting
+        # the last move stopped because no hand reaches its object both where it stands and at its goal: the
+        # moves that put it down where a hand that reaches its goal takes it (_relay_moves)
+        self._relay: list[Move] = []
         self._hits: dict[str, list[Placed]] = {}  # per object: what its failed moves kept colliding with
         # objects a hand was found to grasp with the other resting objects where they stand now (a hold's
         # checks): nothing resting is in their way until something else is put down (_next)
@@ -208,6 +211,9 @@ class SequencedPlanner:
             if last is None and options and options[0].kind == "hold":  # no hand keeps it: a buffer then
                 placed = options[0].placed
                 options = self.buffer_moves(q, state, placed, remaining, None)
+                last = self._plan_move(q, state, options, holding, False, t0, runs, moves)
+            if last is None and self._relay:  # put down where a hand that reaches its goal takes it
+                options, self._relay = self._relay, []
                 last = self._plan_move(q, state, options, holding, False, t0, runs, moves)
             if last is None and self._stopped_for_hit:
                 self._stopped_for_hit = False
@@ -276,6 +282,10 @@ class SequencedPlanner:
                 if move.kind == "goal" and budget == FIRST_BUDGET and self._hit(move.placed, result, state):
                     self._stopped_for_hit = True
                     return None  # it keeps hitting another object: that one is put aside first
+                if move.kind == "goal" and budget == FIRST_BUDGET and holding is None:
+                    self._relay = self._relay_moves(q, state, move.placed)
+                    if self._relay:
+                        return None  # no hand carries it all the way: a relay placement first
             budget *= 2
         return None
 
@@ -372,13 +382,56 @@ class SequencedPlanner:
         return [m for placed in blocking[:2] for m in self.buffer_moves(q, state, placed, remaining, held)]
 
     def buffer_moves(
-        self, q, state: State, placed: Placed, remaining: list[Placed], held, freeing: Placed | None = None
+        self,
+        q,
+        state: State,
+        placed: Placed,
+        remaining: list[Placed],
+        held,
+        freeing: Placed | None = None,
+        hands: tuple[frozenset[str], frozenset[str]] | None = None,
     ) -> list[Move]:
-        """Moves of `placed` to buffer poses (_buffers; `freeing`: the object it stands in front of)."""
+        """Moves of `placed` to buffer poses (_buffers; `freeing`: the object it stands in front of; `hands`:
+        a relay's, one of the first grippers puts it down where one of the second grasps it)."""
         return [
             Move(placed, "buffer", pose, surface=surface, freeing=freeing)
-            for pose, surface in self._buffers(q, state, placed, remaining, held, freeing)
+            for pose, surface in self._buffers(q, state, placed, remaining, held, freeing, hands)
         ]
+
+    def _relay_moves(self, q: np.ndarray, state: State, placed: Placed) -> list[Move]:
+        """Buffer moves of `placed` to poses where a gripper that grasps it where it stands puts it down and
+        one that grasps it at its goal takes it, when no gripper does both (the right arm picks the can up,
+        only the left reaches its goal: HPP's and MoveIt's regrasp through a placement); none otherwise, or
+        when no such pose is found (a handover in the air is then the move's own search's). A few
+        projections per gripper (_feasible): asked only when a move failed its first round."""
+        if len(self.grippers) < 2 or placed.pose is None:
+            return []
+        here = self._hands(q, state, placed)
+        rests = {c: f for c, f in _rests(state).items() if c != placed.contact}
+        goal_state = self._state_for(state.grasps, rests | {placed.contact: placed.surface})
+        if not here or goal_state is None:
+            return []
+        there_q = q.copy()
+        there_q[placed.at] = placed.pose
+        standing = frozenset(o.name for o in self._blockers(q, placed, placed.pose, None))
+        there = self._hands(there_q, goal_state, placed, standing)
+        if not there or here & there:
+            return []
+        return self.buffer_moves(
+            q, state, placed, list(self.placed), None, hands=(here, there)
+        )  # clear of every goal
+
+    def _hands(self, q, state: State, placed: Placed, ignore: frozenset[str] = frozenset()) -> frozenset[str]:
+        """The grippers one of whose grasps of `placed` a try finds feasible at q (ignoring the models
+        `ignore` names: objects that will have moved away)."""
+        found = set()
+        for t in self._graph(placed, None, state).transitions[state.name]:
+            if t.kind != "grasp" or len(t.target.grasps) != len(state.grasps) + 1:
+                continue
+            hand = next(g.gripper for g in t.target.grasps if g not in state.grasps)
+            if hand not in found and self._feasible(q, t, ignore):
+                found.add(hand)
+        return frozenset(found)
 
     def _hit(self, placed: Placed, result: PlanResult, state: State) -> bool:
         """Whether the failed search of a move of `placed` collided HITS times or more with another resting
@@ -461,12 +514,13 @@ class SequencedPlanner:
         remaining: list[Placed],
         held: Placed | None,
         freeing: Placed | None = None,
+        hands: tuple[frozenset[str], frozenset[str]] | None = None,
     ) -> list[tuple[np.ndarray, int]]:
         """Up to BUFFER_TRIES (pose, surface frame) for `placed` on the surfaces it may rest on, turned on
         each as it is on its own, that a gripper can grasp: clear of every other resting object where it
         stands and (the remaining ones) where it goes, out of the way of grasping `freeing` (the object it
         stands in front of, if any), those CLEARANCE clear first, then the nearest to where it stands plus to
-        where it goes."""
+        where it goes; `hands` (a relay's): a gripper of the first set and one of the second grasp it there."""
         here_surface = _rests(state)[placed.contact]
         surfaces = self._surfaces(placed)
         _, _, yaw = RestRegion(placed.name, "", placed.root, placed.contact, here_surface, None).where(
@@ -506,7 +560,14 @@ class SequencedPlanner:
                 continue
             graph = self._graph(placed, keep, there)
             grasps = [t for t in graph.transitions[there.name] if t.kind == "grasp"]
-            if not any(self._feasible(test, t) for t in grasps):
+            if hands is not None:
+                by = [{g.gripper for g in t.target.grasps if g not in there.grasps} for t in grasps]
+                if not all(
+                    any(self._feasible(test, t) for t, b in zip(grasps, by, strict=True) if b & side)
+                    for side in hands
+                ):
+                    continue
+            elif not any(self._feasible(test, t) for t in grasps):
                 continue
             if freeing is not None and self.obstructers(test, there, freeing, held, self.rng):
                 continue

@@ -55,7 +55,9 @@ FIRST_BUDGET = 100  # [iterations] a move's first search, doubled each round its
 # iterations, not seconds: the same seed then gives the same plan on a busy machine; a move of one object
 # took 1 to 200 iterations, a median of 10, on the families of bench/families.py)
 # goal configurations a move draws at first, besides the robot where the move starts (its goal leaves the robot
-# free: on Baxter's 2 boxes, 20 seeds, 0.55 s of CPU against 0.61 s with the task's 4)
+# free). Median CPU against the task's 4: Baxter's 2 boxes, 20 seeds, 0.55 s against 0.61 s; seeds 1-10 of
+# Baxter's 2 and 4 boxes 0.24 and 0.76 s against 0.29 and 0.84 s, the UR5 sorting 4 and 8 objects 0.46 and
+# 1.68 s against 0.54 and 1.42 s (the iterations within 10 %: no clear difference there)
 MOVE_GOAL_SAMPLES = 1
 GRASP_TRIES = (
     10  # per way of grasping: projections that tell whether a pose can be grasped (1 in 4 to 10 work)

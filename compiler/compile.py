@@ -78,7 +78,8 @@ def compile_task(path: str, visuals: bool = True) -> CompiledTask:
     check_free(task, scene, q_start, start_state, "scene")
     check_free(task, scene, template, goal_state, "goal", _moved_geometries(configured))
     check_reach(facts)
-    return CompiledTask(task, resolved, graph, problem, settings, pruned, approach_warnings(facts))
+    warnings = task.warnings + approach_warnings(facts)
+    return CompiledTask(task, resolved, graph, problem, settings, pruned, warnings)
 
 
 def _moved_geometries(configured: Configured) -> frozenset[str]:

@@ -12,6 +12,7 @@ from spec_variants import spec_variant
 
 from leafwise.cli.main import main
 from leafwise.compiler.compile import compile_task
+from leafwise.compiler.parse.parser import parse_file
 
 SPECS = Path(__file__).resolve().parents[1] / "specs"
 DOWN = "pose: [0, 0, 0, 0, 0.70710678, 0, 0.70710678]"  # box.yaml's top handle: x (the approach) down
@@ -46,3 +47,24 @@ def test_the_cli_prints_the_warning_on_stderr_and_keeps_its_exit_code(away_task,
 
 def test_the_handle_as_written_compiles_without_warnings():
     assert compile_task(str(SPECS / "ur5_pick_place.task"), visuals=False).warnings == ()
+
+
+@pytest.fixture(scope="module")
+def bare_angle_task(spec_folder) -> Path:
+    """ur5_pick_place with the box's yaw written as a bare 90 (radians) where 90 deg was meant."""
+    return spec_variant(spec_folder, "ur5_pick_place", "bare_angle", [("yaw 90 deg", "yaw 90")])
+
+
+def test_a_bare_angle_beyond_a_turn_is_a_located_warning(bare_angle_task, capsys):
+    compiled = compile_task(str(bare_angle_task), visuals=False)
+    (warning,) = compiled.warnings
+    assert warning.span.path == str(bare_angle_task) and warning.span.line == 15
+    assert main(["check", str(bare_angle_task)]) == 0  # radians as the language says: it compiles
+    err = capsys.readouterr().err.replace(str(bare_angle_task.parent), "<tmp>")
+    assert_golden("warnings/bare_angle_cli.txt", err)
+
+
+@pytest.mark.parametrize("written", ["yaw 1.5", "yaw -3.1", "yaw 6.28", "yaw 90 deg", "yaw 400 deg"])
+def test_angles_with_a_unit_or_within_a_turn_warn_nothing(spec_folder, written):
+    task = spec_variant(spec_folder, "ur5_pick_place", "angle_ok", [("yaw 90 deg", written)])
+    assert parse_file(task).warnings == ()

@@ -295,7 +295,14 @@ class _ToSyntax(Values):
         items = {keyword: block.items for keyword, block in blocks.items()}
         sections = tuple(st.Section(str(b.keyword), b.span) for b in blocks.values())
         statements = {field: items.get(keyword, ()) for keyword, field in BLOCKS.items()}
-        return st.TaskFile(self.path, self.text, tuple(imports), sections=sections, **statements)
+        return st.TaskFile(
+            self.path,
+            self.text,
+            tuple(imports),
+            sections=sections,
+            warnings=tuple(self.warnings),
+            **statements,
+        )
 
     def _check_repeats(self, blocks: dict[str, _Block]) -> None:
         """A planner setting or a probability written twice is a mistake: which one would win?"""

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from leafwise.errors import CompileWarning
+
 from ..errors import Span
 
 
@@ -205,6 +207,7 @@ class TaskFile:
     sections: tuple[Section, ...]
     placements: tuple[RestRule, ...] = ()
     motions: tuple[KeepUpright, ...] = ()
+    warnings: tuple[CompileWarning, ...] = ()  # what parses but is likely a mistake (a bare angle of 90)
 
     def section(self, keyword: str) -> Span | None:
         """Where the block `keyword` was written, if it was."""

@@ -9,12 +9,15 @@ from dataclasses import dataclass
 import lark
 from lark import Token, v_args
 
+from leafwise.errors import CompileWarning
+
 from ..errors import CompileError, Span, names_hint
 from ..language import ANGLE_UNITS, LENGTH_UNITS, MAX_LENGTH
 from . import syntax as st
 
 _FINITE_HINT = "a number is finite: at most about 1.8e308 once its unit is applied"
 QUATERNION_MIN_NORM = 1e-9  # a quaternion is normalised; one shorter than this is written by mistake
+BARE_TURN = 2 * math.pi  # [rad] a bare angle beyond a full turn is most likely degrees written without `deg`
 
 
 @dataclass(frozen=True)
@@ -42,6 +45,7 @@ class Values(lark.Transformer):
         super().__init__()
         self.text = text
         self.path = path
+        self.warnings: list[CompileWarning] = []  # what parses but is likely a mistake
 
     def _span(self, meta) -> Span:
         return Span(self.path, meta.line, meta.column, meta.end_line, meta.end_column)
@@ -60,6 +64,16 @@ class Values(lark.Transformer):
     def _number(self, q: Quantity, units: dict[str, float] | None, what: str) -> st.Number:
         """`q` in SI units; `units` maps the units allowed here to their scale (None: no unit allowed)."""
         number = self._scaled(q, units, what)
+        if what == "angle" and q.unit is None and abs(q.value) > BARE_TURN:
+            turns = abs(q.value) / (2 * math.pi)
+            self.warnings.append(
+                CompileWarning(
+                    f"the angle {q.text} has no unit: it is {q.text} rad ({turns:.1f} turns)",
+                    q.span,
+                    f"a bare angle is in radians; write {q.text} deg if degrees were meant",
+                    self.text,
+                )
+            )
         if what == "length" and abs(number.value) > MAX_LENGTH:  # 1e308 m: nonsense collisions downstream
             raise self._error(
                 f"a length of {q.text}{' ' + str(q.unit) if q.unit else ''} is beyond any workspace",

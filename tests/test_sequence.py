@@ -110,7 +110,9 @@ def test_a_grasp_keeps_the_arm_that_holds_on_where_it_is(baxter_2):
     kept = set(map(int, start.kept_mask(both).nonzero()[0]))
     assert arm("left") <= kept and not kept & arm("right")
     first = next(t for t in graph.transitions[problem.start_state.name] if t.kind == "grasp")
-    loop = next(t for ts in graph.transitions.values() for t in ts if t.source is t.target and t.source.grasps)
+    loop = next(
+        t for ts in graph.transitions.values() for t in ts if t.source is t.target and t.source.grasps
+    )
     assert not start.kept_mask(first).any() and not start.kept_mask(loop).any()
     q_near, q_rand = problem.q_start, problem.q_start + 0.1
     begin = start(q_near, q_rand, both)
@@ -147,3 +149,29 @@ def test_an_object_no_hand_carries_all_the_way_is_relayed_through_a_placement():
     failed = moves.index(("can", "goal", False))
     assert moves[failed + 1] == ("can", "buffer", True)
     assert moves[-1][2] and {o for o, to, ok in moves if to == "goal" and ok} == {"box", "can"}
+
+
+def test_a_goal_region_another_object_covers_is_blocked_by_it():
+    """ur5_regions: box_a's region (within 4 cm of box_c's spot) has no pose clear of box_c, so box_c is in
+    its way; with box_c moved off, the region is free again."""
+    compiled = leafwise.compile_task(str(ROOT / "bench" / "problems" / "ur5_regions.task"), visuals=False)
+    run = compiled.with_settings(seed=1)
+    planner = sequence_planner(run.problem, run.settings)
+    assert isinstance(planner, SequencedPlanner)
+    by_name = {p.name: p for p in planner.placed}
+    box_a, box_c = by_name["box_a"], by_name["box_c"]
+    assert box_a.pose is None and box_c.pose is None  # both goals are regions
+    q = run.problem.q_start
+    assert planner._goal_blockers(q, box_a, None) == [box_c]
+    assert planner._goal_blockers(q, box_c, None) == [box_a]
+    moved = q.copy()
+    moved[box_c.at.start + 2] += 0.3  # box_c lifted 30 cm
+    assert planner._goal_blockers(moved, box_a, None) == []
+
+
+def test_goal_regions_that_cover_each_other_are_a_cycle_a_buffer_breaks():
+    compiled = leafwise.compile_task(str(ROOT / "bench" / "problems" / "ur5_regions.task"), visuals=False)
+    result = _plan(compiled, seed=1)
+    moves = [(m["object"], m["to"]) for m in result.stats["sequence"] if m["solved"]]
+    assert moves[0][1] == "buffer" and ("*", "goal") not in moves
+    assert {o for o, to in moves if to == "goal"} == {"box_a", "box_c"}

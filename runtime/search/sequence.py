@@ -47,6 +47,7 @@ MAX_MOVES = 3  # per object the goal moves: more moves than that and the whole-t
 MIN_OBJECTS = 2  # objects the goal moves for a sequence (one alone is the whole-task search's)
 SAME_POSE = 1e-6  # [m or rad] an object whose goal is within this of where it starts stays
 BUFFER_DRAWS = 100  # poses drawn for a buffer
+REGION_DRAWS = 16  # poses drawn in a goal region to tell whether the other objects cover it
 BUFFER_TRIES = 3  # buffer poses tried, nearest first (those a gripper can grasp)
 BUFFER_CHECKS = 12  # buffer poses checked for a grasp to find them
 CLEARANCE = 0.03  # [m] a buffer pose this far from every other object is preferred (room for the fingers)
@@ -173,6 +174,7 @@ class SequencedPlanner:
         prepare(problem.graph, self.steer)  # as the whole-task search does, before the clock starts: the
         # moves' searches, on parts of the graph, then find their constraint sets and broadphases built
         self.rng = np.random.default_rng(settings.seed)  # buffer poses, then the polishing's draws
+        self._region_rng = np.random.default_rng((settings.seed, 1))  # the draws in goal regions
         self.data = self.model.createData()
         self.geometry_data = pin.GeometryData(problem.scene.collision)
         self.start = ProjectionStart(problem.scene)
@@ -356,7 +358,7 @@ class SequencedPlanner:
         ready = [
             Move(p, "goal", p.pose)
             for p in ([held] if held is not None else []) + [p for p in remaining if p is not held]
-            if p not in waiting and (p.pose is None or not self._blockers(q, p, p.pose, held))
+            if p not in waiting and not self._goal_blockers(q, p, held)
         ]
         if ready:
             first = ready[0].placed
@@ -374,7 +376,8 @@ class SequencedPlanner:
                 first, ahead = ahead[0], further
             return ready
         resting = [p for p in remaining if p is not held]
-        blocking = [p for p in resting if any(p in self._blockers(q, o, o.pose, held) for o in remaining)]
+        in_the_way = [b for o in remaining for b in self._goal_blockers(q, o, held)]
+        blocking = [p for p in resting if p in in_the_way]
         blocking = blocking or resting
         if held is None and len(self.grippers) >= 2:
             for placed in blocking:
@@ -471,6 +474,25 @@ class SequencedPlanner:
         others = [o for o in self.placed if o is not placed and o is not held]
         return [o for o in others if self._clearance(test, placed, [o]) <= 0.0]
 
+    def _goal_blockers(self, q: np.ndarray, placed: Placed, held: Placed | None) -> list[Placed]:
+        """The other resting objects (as q poses them) in the way of `placed`'s goal: those it would collide
+        with at its goal pose; for a goal region, none when one of REGION_DRAWS poses drawn in it is clear of
+        them all, else those the draws collided with, most often first (a box standing in the middle of
+        another's region)."""
+        if placed.pose is not None:
+            return self._blockers(q, placed, placed.pose, held)
+        others = [o for o in self.placed if o is not placed and o is not held]
+        counts = dict.fromkeys(others, 0)
+        test = q.copy()
+        for _ in range(REGION_DRAWS):
+            placed.region.draw(self.model, test, self._region_rng)
+            hit = [o for o in others if self._clearance(test, placed, [o]) <= 0.0]
+            if not hit:
+                return []
+            for o in hit:
+                counts[o] += 1
+        return sorted((o for o in others if counts[o]), key=lambda o: -counts[o])
+
     def _holds(self, q: np.ndarray, state: State, placed: Placed, remaining: list[Placed]) -> list[Move]:
         """The move that grasps `placed` with one hand and keeps it: the first grasp a try finds feasible
         whose hand leaves another that grasps each other remaining object where it stands and where it goes
@@ -520,9 +542,10 @@ class SequencedPlanner:
     ) -> list[tuple[np.ndarray, int]]:
         """Up to BUFFER_TRIES (pose, surface frame) for `placed` on the surfaces it may rest on, turned on
         each as it is on its own, that a gripper can grasp: clear of every other resting object where it
-        stands and (the remaining ones) where it goes, out of the way of grasping `freeing` (the object it
-        stands in front of, if any), those CLEARANCE clear first, then the nearest to where it stands plus to
-        where it goes; `hands` (a relay's): a gripper of the first set and one of the second grasp it there."""
+        stands and (the remaining ones) where it goes, not covering their goal regions, out of the way of
+        grasping `freeing` (the object it stands in front of, if any), those CLEARANCE clear first, then the
+        nearest to where it stands plus to where it goes; `hands` (a relay's): a gripper of the first set and
+        one of the second grasp it there."""
         here_surface = _rests(state)[placed.contact]
         surfaces = self._surfaces(placed)
         _, _, yaw = RestRegion(placed.name, "", placed.root, placed.contact, here_surface, None).where(
@@ -536,6 +559,7 @@ class SequencedPlanner:
         goal = placed.pose[:3] if placed.pose is not None and freeing is None else here
         standing = [o for o in self.placed if o is not placed and o is not held]
         going = [o for o in remaining if o is not placed and o.pose is not None]
+        regions_going = [o for o in remaining if o is not placed and o.pose is None]
         scored = []
         for k in range(BUFFER_DRAWS):
             region = regions[k % len(regions)]
@@ -573,6 +597,8 @@ class SequencedPlanner:
                 continue
             if freeing is not None and self.obstructers(test, there, freeing, held, self.rng):
                 continue
+            if any(placed in self._goal_blockers(test, o, held) for o in regions_going):
+                continue  # it would cover another's goal region
             out.append((test[placed.at].copy(), surface))
             if len(out) == BUFFER_TRIES:
                 break

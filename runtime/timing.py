@@ -35,6 +35,11 @@ BASE_LINEAR = 0.5  # [m/s] a root joint's translation (no URDF limit: pinocchio 
 BASE_ANGULAR = 1.0  # [rad/s] a root joint's rotation
 DEFAULT_VELOCITY = 1.0  # [rad/s or m/s] a robot joint whose URDF gives no velocity limit
 MIN_GRID = 8  # toppra's gridpoints per segment at least (intervals between configurations subdivided)
+# toppra's gridpoints per interval between configurations at least: its path acceleration is constant per
+# interval, so an interval between two gridpoints where the path must nearly stop (a corner next to the
+# segment's end) takes 2 ds / (sd_i + sd_i+1), unbounded; a gridpoint inside lets it speed up and slow down
+# (a UR5 transit of 37 configurations: 709 s with one, 1.88 s with two, 1.89 s with three)
+MIN_SUB = 2
 ESTIMATE_POINTS = 24  # configurations `duration` keeps of a segment (an estimate for comparing motions)
 
 
@@ -138,7 +143,7 @@ def _toppra(s: np.ndarray, x: np.ndarray, lim: Limits) -> np.ndarray:
 
     logging.getLogger("toppra").setLevel(logging.ERROR)
     robot = toppra.SplineInterpolator(s, x[:, lim.dofs])
-    sub = max(1, -(-MIN_GRID // (len(s) - 1)))  # gridpoints per interval: a short segment gets MIN_GRID
+    sub = max(MIN_SUB, -(-MIN_GRID // (len(s) - 1)))  # gridpoints per interval: a short segment gets MIN_GRID
     grid = np.concatenate(
         [np.linspace(a, b, sub, endpoint=False) for a, b in zip(s[:-1], s[1:], strict=True)] + [s[-1:]]
     )

@@ -70,3 +70,20 @@ def test_repeated_configurations_take_no_time():
     lim = timing.limits(problem().scene)
     times, _ = timing.time_segment(problem().scene.model, qs, lim)
     assert times[5] == times[4] and np.all(np.diff(times) >= 0.0)
+
+
+@pytest.mark.parametrize("steps", [10, 36])
+def test_a_corner_next_to_the_end_takes_a_bounded_time(steps):
+    """One joint moves, then in the last interval another turns the corner: the path nearly stops at the
+    corner and stops at the end, and the time stays that of a stop at the corner and a short move (toppra's
+    path acceleration is constant per interval: without a gridpoint inside the last one, its time was
+    2 ds / (sd + 0) with sd ~ 1e-4, 1900-2900 s)."""
+    lim = timing.limits(problem().scene, 2.0)
+    qs = np.vstack([_line(0, 0.06 * steps, steps + 1), _line(0, 0.06 * steps, steps + 1)[-1:]])
+    qs[-1, 1] += 0.1
+    times, _ = timing.time_segment(problem().scene.model, qs, lim)
+    straight = timing.time_segment(problem().scene.model, qs[:-1], lim)[0][-1]
+    short = timing.time_segment(problem().scene.model, qs[-2:], lim)[0][-1]
+    assert times[-1] <= 1.5 * (straight + short)
+    fv, fa = timing.excess(problem().scene.model, qs, times, lim)
+    assert fv <= 1.0 + 1e-6 and fa <= 1.0 + 1e-6

@@ -12,7 +12,15 @@ from leafwise.errors import CompileWarning
 from leafwise.runtime.graph import ConstraintGraph
 from leafwise.runtime.search.problem import Goal, PlannerSettings, Problem
 
-from .check import Facts, approach_warnings, check_free, check_moves, check_reach, check_reachable
+from .check import (
+    Facts,
+    approach_warnings,
+    check_contact_sides,
+    check_free,
+    check_moves,
+    check_reach,
+    check_reachable,
+)
 from .configure import Configured, configure
 from .graph.builder import graph_data
 from .graph.modes import goal_state_name, rest_state_name
@@ -60,6 +68,7 @@ def compile_task(path: str, visuals: bool = True) -> CompiledTask:
     robot_wide += locked_joints(scene, resolved.locks, q_start)
     spec = graph_spec(resolved, scene)
     facts = Facts(task, resolved, spec, scene, q_start, template, free, configured.goal_regions)
+    check_contact_sides(facts)
     check_moves(facts)
     start_name = rest_state_name(spec, resolved.start_rests)
     goal_name = goal_state_name(spec, resolved.goal_grasps, resolved.goal_rests)

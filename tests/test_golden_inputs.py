@@ -27,6 +27,15 @@ def sub(pattern: str, replacement: str, flags: int = re.M):
     return lambda text: re.sub(pattern, replacement, text, count=1, flags=flags)
 
 
+def _reversed_polygon(text: str) -> str:
+    """The first polygon's points in the opposite order: clockwise seen from outside."""
+    found = re.search(r"polygon:\n((?:\s+- \[[^\]]*\]\n)+)", text)
+    if found is None:
+        return text
+    points = found.group(1).splitlines(keepends=True)
+    return text[: found.start(1)] + "".join(reversed(points)) + text[found.end(1) :]
+
+
 def append(more: str):
     return lambda text: text + more
 
@@ -93,6 +102,8 @@ AFFORDANCE_KINDS = {
     "quaternion_not_normalised": sub(r"pose: \[[^\]]*\]", "pose: [0, 0, 0, 0, 0, 0, 2]"),
     "negative_clearance": sub(r"clearance: [\d.]+", "clearance: -0.1"),
     "zero_approach": sub(r"approach: \[[^\]]*\]", "approach: [0, 0, 0]"),
+    "mask_of_no_row": sub(r"mask: \[[^\]]*\]", "mask: [false, false, false, false, false, false]"),
+    "clockwise_polygon": _reversed_polygon,
     "collision_pair_of_an_unknown_link": append("collisions:\n  disable:\n    - [no_such_link, world]\n"),
     "collision_pair_of_one_link_twice": append("collisions:\n  check:\n    - [a, a]\n"),
     "collision_pair_of_three_links": append("collisions:\n  disable:\n    - [a, b, c]\n"),

@@ -51,7 +51,16 @@ Pose = Annotated[
     Field(description="[x, y, z, qx, qy, qz, qw]: translation [m] then unit quaternion (pinocchio XYZQUAT)"),
 ]
 Direction = Annotated[tuple[Finite, Finite, Finite], AfterValidator(_unit_direction)]
-Mask = tuple[bool, bool, bool, bool, bool, bool]  # constrained rows: translation x y z, rotation x y z
+
+
+def _some_row(mask: tuple[bool, ...]) -> tuple[bool, ...]:
+    if not any(mask):
+        raise ValueError("no row of the mask is true, so the grasp constrains nothing")
+    return mask
+
+
+# constrained rows: translation x y z, rotation x y z; one at least (a ball held by its centre: the first three)
+Mask = Annotated[tuple[bool, bool, bool, bool, bool, bool], AfterValidator(_some_row)]
 Point = tuple[Length, Length, Length]  # [m]
 Name = Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_\-]*$", description="an identifier")]
 Clearance = Annotated[

@@ -15,7 +15,7 @@ LENGTHS = {"pose": 7, "approach": 3, "mask": 6, "polygon": 3}
 FIELD_HINTS = {
     "pose": "a pose is [x, y, z, qx, qy, qz, qw]: translation [m], then a unit quaternion",
     "approach": "approach is a non-zero direction [x, y, z] in the handle frame",
-    "mask": "mask is 6 booleans: translation x y z, rotation x y z (false = free)",
+    "mask": "mask is 6 booleans: translation x y z, rotation x y z (false = free); a rigid grasp is all true",
     "polygon": "a polygon is >= 3 points [x, y, z] in the link frame: planar, convex, "
     "counter-clockwise seen from outside (the right-hand rule gives the outward normal)",
     "name": "names use letters, digits, '_' and '-', and start with a letter or '_'",

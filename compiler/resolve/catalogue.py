@@ -43,8 +43,8 @@ def catalogue(loaded: dict[str, LoadedAffordance]) -> Catalogue:
             approaches[f"{name}.{h.name}"] = item.span("handles", k, "approach")
         for k, c in enumerate(a.contacts):
             link, frame = f"{name}/{c.link}", frame_name(name, "contact", c.name)
-            span = item.span("contacts", k, "link")
+            span, polygon = item.span("contacts", k, "link"), item.span("contacts", k, "polygon")
             surfaces[f"{name}.{c.name}"] = Surface(
-                f"{name}.{c.name}", name, link, frame, flat_polygon(c), span
+                f"{name}.{c.name}", name, link, frame, flat_polygon(c), span, polygon
             )
     return Catalogue(loaded, grippers, handles, surfaces, approaches)

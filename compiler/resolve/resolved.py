@@ -23,6 +23,7 @@ class Surface:
     frame: str
     polygon: tuple[tuple[float, float], ...]  # vertices in the frame's xy plane [m]
     span: Span | None = field(default=None, compare=False)  # its `link:` in the affordance file
+    polygon_span: Span | None = field(default=None, compare=False)  # its `polygon:` there
 
 
 @dataclass(frozen=True)

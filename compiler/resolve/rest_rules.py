@@ -27,7 +27,8 @@ def rest_rules(
             raise CompileError(f"no free-flying object matches {rule.object.text!r}", rule.object.span, hint)
         named = [s for s in surfaces if fnmatchcase(s, rule.surface.text)]
         if not named:
-            hint = names_hint("surface", rule.surface.text, surfaces)
+            carriers = [s for s in surfaces if any(s in c for c in candidates.values())]  # no resting faces
+            hint = names_hint("surface", rule.surface.text, carriers or surfaces)
             raise CompileError(f"no surface matches {rule.surface.text!r}", rule.surface.span, hint)
         pairs = [(o, s) for o in objects for s in named if s in candidates[o]]
         if not pairs:

@@ -84,13 +84,11 @@ class Rests:
     def _surface(self, name: st.Name, obj: str) -> Surface:
         """The surface `name` that the free-flying object `obj` rests on: not its own, not another object's."""
         found = self.cat.surfaces.get(name.text)
+        allowed = names_hint(
+            "surface", name.text, resting_surfaces(self.cat.loaded, obj) or self.cat.surfaces
+        )
         if found is None:
-            raise CompileError(
-                f"unknown surface {name.text!r}",
-                name.span,
-                names_hint("surface", name.text, self.cat.surfaces),
-            )
-        allowed = names_hint("surface", name.text, resting_surfaces(self.cat.loaded, obj))
+            raise CompileError(f"unknown surface {name.text!r}", name.span, allowed)
         if found.owner == obj:
             raise CompileError(f"{obj!r} cannot rest on its own surface {name.text!r}", name.span, allowed)
         if name.text not in resting_surfaces(self.cat.loaded, obj):  # a free-flying object's resting face

@@ -47,7 +47,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .machine import this_machine
+from .machine import git_state, this_machine
 
 ROOT = Path(__file__).resolve().parents[1]
 AFFORDANCES = ROOT / "bench" / "problems" / "affordances"
@@ -332,9 +332,9 @@ def measure(args) -> None:
             for n in sizes:
                 todo = [s for s in seeds if ("leafwise", name, n, s) not in have]
                 if todo:
-                    task = write(name, n, Path(work))
+                    task, commit = write(name, n, Path(work)), git_state(ROOT)  # the code each N ran
                     for row in measure_one(task, todo, args.time_limit):
-                        row = {"solver": "leafwise", "family": name, "n": n} | row
+                        row = {"solver": "leafwise", "family": name, "n": n} | row | {"git": commit}
                         print(json.dumps(row), file=log, flush=True)
                         rows.append(row)
                         print(f"leafwise {name} N={n} seed {row['seed']}: {_outcome(row)}", file=sys.stderr)
@@ -345,7 +345,7 @@ def measure(args) -> None:
             for n in FAMILIES["baxter_boxes"].sizes:
                 hpp_seeds = seeds[: args.hpp_seeds]
                 for seed in [s for s in hpp_seeds if ("hpp", "baxter_boxes", n, s) not in have]:
-                    row = hpp_one(args.hpp, n, seed, args.time_limit)
+                    row = hpp_one(args.hpp, n, seed, args.time_limit) | {"git": git_state(ROOT)}
                     print(json.dumps(row), file=log, flush=True)
                     rows.append(row)
                     print(f"hpp baxter_boxes N={n} seed {seed}: {_outcome(row)}", file=sys.stderr)
@@ -468,6 +468,14 @@ def plot(cs: list[dict], path: Path, title: str, time_limit: float) -> None:
     write_bytes_atomic(path, buf.getvalue())
 
 
+def _commits(rows: list[dict], here: str) -> str:
+    """The commits the rows were measured at (their `git`, as measure records it), else `here`'s."""
+    commits = list(dict.fromkeys(r["git"].split()[0] for r in rows if r.get("git")))
+    if not commits:
+        return here.split()[0] if here else "unknown"
+    return commits[0] if len(commits) == 1 else f"{commits[0]}..{commits[-1]} ({len(commits)} commits)"
+
+
 def report(args) -> None:
     rows = [r for runs in args.runs.split(",") for r in _done(Path(runs))]
     cs = curves(rows, args.time_limit)
@@ -479,7 +487,7 @@ def report(args) -> None:
     title = (
         f"planning time against N, {args.time_limit:g} s limit, leafwise seeds {_span(seeds)}"
         + (f", HPP seeds {_span(hpp)}" if hpp else "")
-        + f"\ngit {machine.git.split()[0]}, {machine.cpu_model}, load {_span([round(r['load']) for r in rows])}"
+        + f"\ngit {_commits(rows, machine.git)}, {machine.cpu_model}, load {_span([round(r['load']) for r in rows])}"
     )
     if args.png:
         plot(cs, Path(args.png), title, args.time_limit)

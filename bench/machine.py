@@ -81,7 +81,7 @@ def _version(name: str) -> str:
         return "not installed"
 
 
-def _git(repo: Path) -> str:
+def git_state(repo: Path) -> str:
     """The short commit of `repo`, with the count of files that differ from it (the numbers hold them)."""
 
     def git(*args: str) -> str:
@@ -115,6 +115,6 @@ def this_machine(repo: Path) -> Machine:
         python=sys.version.split()[0],
         platform=f"{platform.system()} {platform.release()} {platform.machine()}",
         versions={name: _version(name) for name in PACKAGES},
-        git=_git(repo),
+        git=git_state(repo),
         load_average=os.getloadavg() if hasattr(os, "getloadavg") else (0.0, 0.0, 0.0),
     )

@@ -2,10 +2,11 @@
 passes `plan verify` returned and the others cancelled (issue 15: the tail of a hard task's time to solve).
 
 On one machine each member is a process of its own (spawned: no state shared with the parent), terminated as
-soon as a member has won; on a cluster (`--cluster tcp://HOST:PORT`) each is a Dask task, cancelled (a member
-already running there finishes within its own time limit). A member's plan depends on the spec and its seed
-only, so the winner is reproducible: the plan file records the portfolio (members, the winner's index and
-seed) and `plan SPEC --seed <that seed>` plans it again."""
+soon as a member has won; on a cluster (`--cluster tcp://HOST:PORT`) each is a Dask task, cancelled: one not
+started yet never starts, one running stops within CANCEL_POLL seconds (a Dask Event the portfolio sets, which
+its search polls), so it does not keep a worker busy for the rest of its time limit. A member's plan depends
+on the spec and its seed only, so the winner is reproducible: the plan file records the portfolio (members,
+the winner's index and seed) and `plan SPEC --seed <that seed>` plans it again."""
 
 from __future__ import annotations
 
@@ -13,11 +14,14 @@ import multiprocessing
 import queue as queues
 import signal
 import time
-from dataclasses import dataclass
+import uuid
+from dataclasses import dataclass, replace
 
 from leafwise.runtime.processes import child_signals
+from leafwise.runtime.search.observer import Observer
 
 COMPILED: dict = {}  # spec path -> CompiledTask: a forked member plans on its parent's, compiled once
+CANCEL_POLL = 0.25  # [s] how often a member running on a cluster asks whether the portfolio has ended
 
 
 @dataclass(frozen=True)
@@ -28,6 +32,7 @@ class Member:
     spec: str
     seed: int
     settings: tuple  # (name, value) pairs given to CompiledTask.with_settings
+    cancel: str | None = None  # on a cluster: the Dask Event that, once set, stops the member
 
 
 def plan_member(member: Member) -> dict:
@@ -41,7 +46,16 @@ def plan_member(member: Member) -> dict:
     if member.spec not in COMPILED:
         COMPILED[member.spec] = compile_task(member.spec, visuals=False)
     compiled = COMPILED[member.spec].with_settings(seed=member.seed, **dict(member.settings))
-    result = plan(compiled)
+    try:
+        result = plan(compiled, _Cancellable(member.cancel) if member.cancel else None)
+    except _Cancelled:
+        return {
+            "index": member.index,
+            "seed": member.seed,
+            "solved": False,
+            "verified": False,
+            "cancelled": True,
+        }
     data = plan_to_json(compiled.problem, result, member.spec, compiled.resolved.text, member.seed)
     out = {"index": member.index, "seed": member.seed, "solved": result.solved, "verified": False}
     out["planning_time_s"] = float(result.stats["planning_time_s"])
@@ -50,6 +64,32 @@ def plan_member(member: Member) -> dict:
         out["verified"], out["problems"] = report.ok, [str(p) for p in report.problems[:5]]
     out["data"] = data
     return out
+
+
+class _Cancelled(Exception):
+    """The portfolio a member runs in has ended (another member won, or the portfolio was interrupted)."""
+
+
+class _Cancellable(Observer):
+    """Stops the search (raises _Cancelled) once the Dask Event `name` is set, asked every CANCEL_POLL s."""
+
+    def __init__(self, name: str):
+        from distributed import Event
+
+        self.event, self.asked = Event(name), time.perf_counter()
+
+    def _poll(self) -> None:
+        now = time.perf_counter()
+        if now - self.asked >= CANCEL_POLL:
+            self.asked = now
+            if self.event.is_set():
+                raise _Cancelled
+
+    def on_iteration(self, iteration: int, trees) -> None:
+        self._poll()
+
+    def on_stage(self, problem) -> None:
+        self._poll()
 
 
 def _local_member(member: Member, results) -> None:
@@ -112,10 +152,13 @@ def run_cluster(members: list[Member], address: str) -> Outcome:
     from .backends import _distributed, dask_client
 
     as_completed = _distributed()[1]
+    from distributed import Event
+
     ended: list[dict] = []
     with dask_client(address) as client:
         t0 = time.perf_counter()
-        futures = [client.submit(plan_member, m, pure=False) for m in members]
+        stop = Event(f"leafwise-portfolio-{uuid.uuid4().hex}", client=client)
+        futures = [client.submit(plan_member, replace(m, cancel=stop.name), pure=False) for m in members]
         try:
             for fut in as_completed(futures):
                 if fut.status != "finished":
@@ -126,6 +169,7 @@ def run_cluster(members: list[Member], address: str) -> Outcome:
                 if r.get("verified"):
                     return Outcome(r, ended, time.perf_counter() - t0, len(members))
         finally:
+            stop.set()  # the members still running stop at their next poll
             client.cancel(futures)
     return Outcome(None, ended, time.perf_counter() - t0, len(members))
 
@@ -159,7 +203,7 @@ def record(outcome: Outcome) -> dict:
         "ended": [
             {
                 k: r.get(k)
-                for k in ("index", "seed", "solved", "verified", "planning_time_s", "error")
+                for k in ("index", "seed", "solved", "verified", "planning_time_s", "cancelled", "error")
                 if k in r
             }
             for r in outcome.results

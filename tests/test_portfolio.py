@@ -5,6 +5,7 @@ on a real Dask scheduler on loopback."""
 from __future__ import annotations
 
 import json
+import time
 from pathlib import Path
 
 import pytest
@@ -81,3 +82,26 @@ def test_a_portfolio_runs_on_a_dask_scheduler(dask_scheduler, tmp_path, capsys):
     record = json.loads(out.read_text(encoding="utf-8"))["stats"]["portfolio"]
     assert record["members"] == 2 and record["seed"] in (1, 2)
     assert run(capsys, "verify", out)[0] == 0
+
+
+def test_a_member_still_running_on_the_cluster_stops_once_another_has_won(dask_scheduler):
+    """A quick member (the UR5's box) beside one that would search for its whole 60 s (the shelf with three
+    cartons, seed 1: unsolved in 60 s): once the quick one has won, the other stops at its next poll of the
+    portfolio's Event instead of keeping its worker busy to its time limit."""
+    distributed = pytest.importorskip("distributed")
+    from leafwise.sweep.portfolio import Member, run_cluster
+
+    shelf = Path(__file__).resolve().parents[1] / "bench" / "problems" / "families" / "ur5_shelf_3.task"
+    members = [
+        Member(0, str(PICK_PLACE), 1, ()),
+        Member(1, str(shelf), 1, (("time_limit", 60.0),)),
+    ]
+    outcome = run_cluster(members, dask_scheduler)
+    assert outcome.winner is not None and outcome.winner["index"] == 0
+    with distributed.Client(dask_scheduler) as client:
+        t0 = time.perf_counter()  # each worker's one thread is free again when a task of its own runs
+        on_each = [
+            client.submit(time.sleep, 0, workers=[w], pure=False) for w in client.scheduler_info()["workers"]
+        ]
+        distributed.wait(on_each, timeout=30)
+        assert time.perf_counter() - t0 < 15.0  # the shelf's member had up to 60 s left

@@ -91,7 +91,27 @@ def run(args) -> int:
         print(f"plan: warning: {recorder.error}; no recording written", file=sys.stderr)
         rrd = None
     _say(args, _report(result, out, rrd))
-    return EXIT_SOLVED if result.solved else EXIT_UNSOLVED
+    if result.solved:
+        return _verified(data, compiled, out)
+    return EXIT_UNSOLVED
+
+
+def _verified(data: dict, compiled, out: Path) -> int:
+    """A plan found is checked as `plan verify` checks it before `plan` says it is one: one the strict verify
+    refuses is the planner's defect, said so, and exits as unsolved (the file is kept, to be reported)."""
+    from leafwise.runtime.plan.verify import verify_plan
+
+    report = verify_plan(data, compiled.problem)
+    if report.ok:
+        return EXIT_SOLVED
+    print(
+        f"plan: error: the plan found fails `plan verify` ({len(report.problems)} problem(s)), a defect of "
+        f"the planner: please report it with {out} and the task",
+        file=sys.stderr,
+    )
+    for p in report.problems:
+        print(f"  {p}", file=sys.stderr)
+    return EXIT_UNSOLVED
 
 
 def _run_portfolio(args, spec: Path, out: Path) -> int:

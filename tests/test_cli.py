@@ -277,3 +277,22 @@ def test_a_reader_that_leaves_early_gets_no_traceback():
     err = proc.stderr.read().decode()
     assert proc.wait(timeout=120) == 141, err
     assert "Traceback" not in err
+
+
+def test_a_plan_the_strict_verify_refuses_is_not_called_solved(capsys, tmp_path, monkeypatch):
+    """`plan` verifies what it found before it exits 0: a plan the verifier refuses (here, a verifier made
+    to refuse everything) is said to be a defect of the planner, and the command exits 1."""
+    from leafwise.runtime.plan import verify
+    from leafwise.runtime.plan.verify_report import VerifyReport
+
+    def refuse(data, problem):
+        report = real(data, problem)
+        planted = "support: box: resting outside its polygon (a planted problem)"
+        return VerifyReport(False, (*report.problems, planted), report.checked)
+
+    real = verify.verify_plan
+    monkeypatch.setattr(verify, "verify_plan", refuse)
+    code, _, err = run(capsys, DOOR, "--time-limit", 20, "--out", tmp_path / "d.json", *QUICK)
+    assert code == 1
+    assert "fails `plan verify`" in err and "a planted problem" in err
+    assert (tmp_path / "d.json").is_file()  # kept, to be reported

@@ -3,8 +3,11 @@ starts (when that is valid at the goal) and configurations drawn, more while the
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 
+from ..constraints.locked import LockedJoint
 from ..model.collision import CollisionChecker
 from ..model.sampling import sample_configuration
 from .diagnosis import Attempts
@@ -101,7 +104,34 @@ def draw_goal(goal: Goal, model, rng: np.random.Generator, start: ProjectionStar
 
 def project_goal(goal: Goal, steer: Steering, q: np.ndarray):
     """(q projected on the goal state, its leaf read from the template, or from q for the objects with a
-    goal region, but for what the goal leaves to any value; or None; the constraint set, whose `failure`
-    says why when None)."""
-    cs = steer.constraint_set(goal.state.constraints + goal.set_leaf)
+    goal region, but for what the goal leaves to any value, the joints the goal sets kept at their values;
+    or None; the constraint set, whose `failure` says why when None)."""
+    cs = steer.constraint_set(goal.state.constraints + goal.set_leaf + set_joints(goal, steer))
     return cs.project(q, cs.rhs_from(goal.leaf_source(q, steer.model))), cs
+
+
+_SET_JOINTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # Steering -> {goal key: locks}
+
+
+def set_joints(goal: Goal, steer: Steering) -> tuple[LockedJoint, ...]:
+    """A leaf lock (its value read from the template) on each 1-dof joint the goal sets that nothing in the
+    goal state keeps: a robot joint the goal gives a value, a door's hinge the goal opens and a hand holds.
+    Without them the projection solves a grasp or a robot-wide constraint (`keep ... upright`) by moving
+    those joints too, and the goal tree's roots are off the goal (`plan verify` says so)."""
+    model = steer.model
+    key = (id(goal.state), goal.free.tobytes())
+    cache = _SET_JOINTS.setdefault(steer, {})
+    if key not in cache:
+        kept = {
+            c.idx_q
+            for c in goal.state.constraints + goal.set_leaf
+            if isinstance(c, LockedJoint)  # a hinge at rest, a joint the task locks
+        }
+        cache[key] = tuple(
+            LockedJoint(f"goal {model.names[j]}", model, j)
+            for j in range(1, model.njoints)
+            if model.joints[j].nv == 1
+            and model.joints[j].idx_q not in kept
+            and not goal.free[model.joints[j].idx_q : model.joints[j].idx_q + model.joints[j].nq].any()
+        )
+    return cache[key]

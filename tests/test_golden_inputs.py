@@ -36,6 +36,21 @@ def _reversed_polygon(text: str) -> str:
     return text[: found.start(1)] + "".join(reversed(points)) + text[found.end(1) :]
 
 
+def _shifted_polygon(text: str) -> str:
+    """The first polygon's points 5 cm higher in their link's frame: above the face they stood on, or inside
+    what they belong to (a face turned downwards)."""
+    found = re.search(r"polygon:\n((?:\s+- \[[^\]]*\]\n)+)", text)
+    if found is None:
+        return text
+
+    def up(point: re.Match) -> str:
+        x, y, z = (float(v) for v in point.group(2).split(","))
+        return f"{point.group(1)}[{x:g}, {y:g}, {z + 0.05:g}]"
+
+    points = re.sub(r"^(\s+- )\[([^\]]*)\]", up, found.group(1), flags=re.M)
+    return text[: found.start(1)] + points + text[found.end(1) :]
+
+
 def append(more: str):
     return lambda text: text + more
 
@@ -104,6 +119,7 @@ AFFORDANCE_KINDS = {
     "zero_approach": sub(r"approach: \[[^\]]*\]", "approach: [0, 0, 0]"),
     "mask_of_no_row": sub(r"mask: \[[^\]]*\]", "mask: [false, false, false, false, false, false]"),
     "clockwise_polygon": _reversed_polygon,
+    "polygon_off_its_face": _shifted_polygon,
     "collision_pair_of_an_unknown_link": append("collisions:\n  disable:\n    - [no_such_link, world]\n"),
     "collision_pair_of_one_link_twice": append("collisions:\n  check:\n    - [a, a]\n"),
     "collision_pair_of_three_links": append("collisions:\n  disable:\n    - [a, b, c]\n"),

@@ -1,9 +1,14 @@
-"""A contact polygon written clockwise seen from outside: its normal (the right-hand rule of its points) then
-points into the link's geometry, so an object resting on it is put down inside what it rests on (or the
-object stands on its own face turned inwards), and the task fails later with a collision at the start that
-says nothing of the polygon. Judged where it can be told: a point just in front of the polygon's centre is
-inside the link's collision geometry and a point just behind it is not (a solid primitive; a mesh, whose
-inside coal does not tell, is never judged)."""
+"""Contact polygons that do not lie on their link's geometry.
+
+- Written clockwise seen from outside: its normal (the right-hand rule of its points) then points into the
+  link's geometry, so an object resting on it is put down inside what it rests on (or the object stands on
+  its own face turned inwards), and the task fails later with a collision at the start that says nothing
+  of the polygon. Judged where it can be told: a point just in front of the polygon's centre is inside the
+  link's collision geometry and a point just behind it is not (a solid primitive; a mesh, whose inside coal
+  does not tell, is never judged).
+- Off the geometry: the polygon's centre more than OFF from the link's collision geometry, outside it (what
+  rests through it rests in mid-air, and `plan verify`, which checks resting against the polygon, would
+  accept it) or inside a solid primitive (what rests through it sinks into its support)."""
 
 from __future__ import annotations
 
@@ -17,11 +22,24 @@ from .facts import Facts
 
 PROBE = 0.003  # [m] how far in front of and behind the polygon's centre the points are
 PROBE_RADIUS = 1e-4  # [m] the points, as spheres
+OFF = 0.002  # [m] a polygon's centre farther than this from its link's geometry is off it
 
 
 def check_contact_sides(facts: Facts) -> None:
-    """A CompileError at the polygon of the first contact whose normal points into its link's geometry."""
+    """A CompileError at the polygon of the first contact whose normal points into its link's geometry or
+    that lies off it."""
     for surface in facts.resolved.surfaces.values():
+        off = _off(facts.scene, surface.frame, surface.owner)
+        if off is not None:
+            side, then = ("outside", "in mid-air") if off > 0 else ("inside", "sunk into one another")
+            raise CompileError(
+                f"contact {surface.name!r}: its polygon's centre is {abs(off) * 100:.1f} cm {side} "
+                f"{surface.owner}'s collision geometry on its link, so what rests through it would rest "
+                f"{abs(off) * 100:.1f} cm {then}",
+                surface.polygon_span or surface.span,
+                "give the polygon's points on the face they stand for (its height in the link's frame: the "
+                "URDF's collision origin plus half the box's size, for a box)",
+            )
         if _inwards(facts.scene, surface.frame, surface.owner):
             raise CompileError(
                 f"contact {surface.name!r}: its polygon's normal points into {surface.owner}'s geometry (its "
@@ -33,16 +51,58 @@ def check_contact_sides(facts: Facts) -> None:
 
 
 def _inwards(scene: Scene, frame_name: str, owner: str) -> bool:
-    model = scene.model
-    frame = model.frames[scene.frame_id(frame_name)]
-    in_joint = frame.placement  # the surface frame (z: the normal) in its joint's frame
+    in_joint, geometries = _frame_and_geometries(scene, frame_name, owner)
     front, behind = (in_joint.act(np.array([0.0, 0.0, z])) for z in (PROBE, -PROBE))
+    return _inside(front, geometries) and not _inside(behind, geometries)
+
+
+def _off(scene: Scene, frame_name: str, owner: str) -> float | None:
+    """The signed distance [m] from the polygon's centre to its link's collision geometry (negative: inside a
+    primitive) when it is farther than OFF; None when it is on it, or the link has no geometry to tell."""
+    in_joint, geometries = _frame_and_geometries(scene, frame_name, owner)
+    if not geometries:
+        return None
+    probe, at = coal.Sphere(PROBE_RADIUS), coal.Transform3s(np.eye(3), in_joint.translation)
+    nearest = (
+        min(
+            coal.distance(probe, at, g.geometry, _transform(g), coal.DistanceRequest(), coal.DistanceResult())
+            for g in geometries
+        )
+        + PROBE_RADIUS
+    )
+    if nearest > OFF:
+        return nearest
+    solid = [g for g in geometries if not isinstance(g.geometry, coal.BVHModelBase)]
+    if nearest < -OFF and solid and _depth(in_joint.translation, solid) < -OFF:
+        return _depth(in_joint.translation, solid)
+    return None
+
+
+def _depth(point: np.ndarray, solids) -> float:
+    """The signed distance from `point` to the union of solid primitives (negative inside)."""
+    probe, at = coal.Sphere(PROBE_RADIUS), coal.Transform3s(np.eye(3), point)
+    return (
+        min(
+            coal.distance(probe, at, g.geometry, _transform(g), coal.DistanceRequest(), coal.DistanceResult())
+            for g in solids
+        )
+        + PROBE_RADIUS
+    )
+
+
+def _frame_and_geometries(scene: Scene, frame_name: str, owner: str):
+    """The surface frame (z: the normal) in its joint's frame, and the owner's geometries on that joint."""
+    frame = scene.model.frames[scene.frame_id(frame_name)]
     geometries = [
         g
         for g in scene.collision.geometryObjects
         if g.parentJoint == frame.parentJoint and scene.geometry_owner.get(g.name) == owner
     ]
-    return _inside(front, geometries) and not _inside(behind, geometries)
+    return frame.placement, geometries
+
+
+def _transform(g) -> coal.Transform3s:
+    return coal.Transform3s(g.placement.rotation, g.placement.translation)
 
 
 def _inside(point: np.ndarray, geometries) -> bool:
@@ -50,8 +110,9 @@ def _inside(point: np.ndarray, geometries) -> bool:
     for g in geometries:
         if isinstance(g.geometry, coal.BVHModelBase):
             continue  # a mesh's inside is not told
-        placement = g.placement
-        where = coal.Transform3s(placement.rotation, placement.translation)
-        if coal.distance(probe, at, g.geometry, where, coal.DistanceRequest(), coal.DistanceResult()) < 0.0:
+        if (
+            coal.distance(probe, at, g.geometry, _transform(g), coal.DistanceRequest(), coal.DistanceResult())
+            < 0.0
+        ):
             return True
     return False

@@ -175,3 +175,21 @@ def test_goal_regions_that_cover_each_other_are_a_cycle_a_buffer_breaks():
     moves = [(m["object"], m["to"]) for m in result.stats["sequence"] if m["solved"]]
     assert moves[0][1] == "buffer" and ("*", "goal") not in moves
     assert {o for o, to in moves if to == "goal"} == {"box_a", "box_c"}
+
+
+def test_cartons_in_front_go_aside_front_to_back_and_back_the_other_way():
+    """ur5_shelf_3: carton3, at the back of the cubby, is the one the goal moves; carton1 stands in front of
+    carton2, which stands in front of carton3. carton1 goes aside first (where it no longer blocks carton3;
+    carton2 still does, and goes aside next, carton1 staying where it was put), then carton3 out, then carton2
+    back before carton1 (carton1 back first would stand in front of carton2's spot again)."""
+    compiled = leafwise.compile_task(str(FAMILIES / "ur5_shelf_3.task"), visuals=False)
+    result = _plan(compiled, seed=2)
+    moves = [(m["object"], m["to"]) for m in result.stats["sequence"] if m["solved"]]
+    assert moves == [
+        ("carton1", "buffer"),
+        ("carton2", "buffer"),
+        ("carton3", "goal"),
+        ("carton2", "goal"),
+        ("carton1", "goal"),
+    ]
+    assert grasp_changes(result.segments)[0] == 5  # the fewest: 2N - 1

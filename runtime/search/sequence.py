@@ -50,6 +50,7 @@ BUFFER_DRAWS = 100  # poses drawn for a buffer
 REGION_DRAWS = 16  # poses drawn in a goal region to tell whether the other objects cover it
 BUFFER_TRIES = 3  # buffer poses tried, nearest first (those a gripper can grasp)
 BUFFER_CHECKS = 12  # buffer poses checked for a grasp to find them
+ROOM = 0.2  # [m] an object put aside for another is put this far from it, where it can be, first
 CLEARANCE = 0.03  # [m] a buffer pose this far from every other object is preferred (room for the fingers)
 MOVE_SHARE = 0.25  # the share of the time left a move may take before the whole-task search takes over
 FIRST_BUDGET = 100  # [iterations] a move's first search, doubled each round its options all fail (in
@@ -185,7 +186,9 @@ class SequencedPlanner:
         self._graphs: dict[tuple, ConstraintGraph] = {}  # per object moved: the graph of its moves
         self._supports: dict[str, dict] = {}  # per object: the surfaces it may rest on (_surfaces)
         self._moved: list[Placed] = []  # the object of each move made
-        self._waits: dict[Placed, Placed] = {}  # an object put aside -> the one it stood in front of
+        # an object put aside for another -> what it goes back after: the one it stood in front of, and
+        # those put aside after it (they stood behind it: back before it, or it would be in their way again)
+        self._waits: dict[Placed, list[Placed]] = {}
         self._stopped_for_hit = False  # the last move stopped to put aside what it kept hitting
         # the last move stopped because no hand reaches its object both where it stands and at its goal: the
         # moves that put it down where a hand that reaches its goal takes it (_relay_moves)
@@ -236,7 +239,9 @@ class SequencedPlanner:
                 elif move.kind == "buffer" and move.placed not in remaining:
                     remaining.append(move.placed)  # out of the way for now, back to its goal later
                 if move.freeing is not None:
-                    self._waits[move.placed] = move.freeing  # not back before what it stood in front of
+                    for after in self._waiting(remaining):
+                        self._waits[after].append(move.placed)
+                    self._waits[move.placed] = [move.freeing]
                 elif move.kind == "goal":
                     remaining.remove(move.placed)
                     holding = None if holding and holding[0] is move.placed else holding
@@ -354,7 +359,7 @@ class SequencedPlanner:
         stands in front of it); else (a cycle) one that stands on another's goal, held by a hand while
         another one is free, else to buffer poses (of the first two such objects)."""
         held = holding[0] if holding else None
-        waiting = {p for p, o in self._waits.items() if o in remaining}
+        waiting = self._waiting(remaining)
         ready = [
             Move(p, "goal", p.pose)
             for p in ([held] if held is not None else []) + [p for p in remaining if p is not held]
@@ -367,10 +372,13 @@ class SequencedPlanner:
             ahead = hits or (
                 [] if first in self._graspable else self.obstructers(q, state, first, held, self.rng)
             )
+            ahead = [o for o in ahead if o not in waiting]  # already put aside where it frees its object
             for _ in range(len(self.placed)):  # what stands in front of what stands in front...
                 if not ahead:
                     break
-                further = self.obstructers(q, state, ahead[0], held, self.rng)
+                further = [
+                    o for o in self.obstructers(q, state, ahead[0], held, self.rng) if o not in waiting
+                ]
                 if not further:
                     return self.buffer_moves(q, state, ahead[0], remaining, held, first) + ready
                 first, ahead = ahead[0], further
@@ -385,6 +393,11 @@ class SequencedPlanner:
                 if holds:
                     return holds
         return [m for placed in blocking[:2] for m in self.buffer_moves(q, state, placed, remaining, held)]
+
+    def _waiting(self, remaining: list[Placed]) -> set[Placed]:
+        """The objects put aside for another that may not go back yet: one of those they wait for is yet to
+        move (_waits)."""
+        return {p for p, after in self._waits.items() if any(o in remaining for o in after)}
 
     def buffer_moves(
         self,
@@ -575,11 +588,12 @@ class SequencedPlanner:
                 continue
             xyz = test[placed.at][:3]
             cost = float(np.linalg.norm(xyz - here) + np.linalg.norm(xyz - goal))
-            scored.append((clearance < CLEARANCE, cost, k, test, region.frame))
-        scored.sort(key=lambda s: s[:3])
+            room = 0.0 if freeing is None else -min(ROOM, self._clearance(test, placed, [freeing]))
+            scored.append((clearance < CLEARANCE, room, cost, k, test, region.frame))
+        scored.sort(key=lambda s: s[:4])
         keep = self._held_grasp(state, held)
         out = []
-        for _, _, _, test, surface in scored[:BUFFER_CHECKS]:
+        for *_, test, surface in scored[:BUFFER_CHECKS]:
             rests = {c: f for c, f in _rests(state).items() if c != placed.contact}
             there = self._state_for(state.grasps, rests | {placed.contact: surface})
             if there is None:
@@ -595,8 +609,8 @@ class SequencedPlanner:
                     continue
             elif not any(self._feasible(test, t) for t in grasps):
                 continue
-            if freeing is not None and self.obstructers(test, there, freeing, held, self.rng):
-                continue
+            if freeing is not None and placed in self.obstructers(test, there, freeing, held, self.rng):
+                continue  # in its way there too (another may still be: it is put aside next)
             if any(placed in self._goal_blockers(test, o, held) for o in regions_going):
                 continue  # it would cover another's goal region
             out.append((test[placed.at].copy(), surface))

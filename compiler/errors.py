@@ -86,8 +86,9 @@ def model_file_error(err: ModelFileError, fallback: Span | None) -> CompileError
     return CompileError(err.message if span else str(err), span or fallback, err.hint)
 
 
-def closest(name: str, candidates, n: int = 6) -> list[str]:
-    """Candidates ordered by similarity to `name` (closest first), all of them when few."""
+def closest(name: str, candidates, n: int = 8) -> list[str]:
+    """Candidates ordered by similarity to `name` (closest first), all of them when few (up to `n`: a
+    handle's seven keys are all listed)."""
     candidates = list(dict.fromkeys(candidates))
     if not candidates:
         return []

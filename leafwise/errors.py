@@ -221,4 +221,6 @@ class ProjectionFailure:
     def __str__(self) -> str:
         if self.constraint is None:
             return self.reason
+        if self.residual is None:  # an explicit output refused (bounds): no residual to give
+            return f"{self.reason}: {self.constraint}"
         return f"{self.reason}: {self.constraint} off by {self.residual:.3g}"

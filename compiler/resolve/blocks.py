@@ -32,6 +32,7 @@ class Blocks:
         self.rests = Rests(cat, models, text)
         self.joints = Joints(models, self.rests.free, text)
         self.mobile = mobile_bases(models.scene.specs)
+        self.kinds = {spec.name: spec.kind for spec in models.scene.specs}
 
     def scene(self, items) -> Block:
         """The start: joint values and named configurations, mobile bases, objects on their surfaces."""
@@ -58,7 +59,7 @@ class Blocks:
             elif isinstance(item, st.RobotConfig) and item.config is None:
                 self.joints.free(item, GOAL)
             elif isinstance(item, st.Placed):
-                sets.append(goal_pose(item, self.mobile))
+                sets.append(goal_pose(item, self.mobile, self.kinds))
                 once(placed, item.model.text, item, self.text, GOAL)
         return Block(tuple(sets), tuple(rests))
 

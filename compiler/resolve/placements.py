@@ -93,15 +93,27 @@ def base_pose(item: st.Placed, kind: str) -> SetJoints:
     return SetJoints(item.span, ((f"{item.model.text}/root_joint", values),))
 
 
-def goal_pose(item: st.Placed, mobile: dict[str, str]) -> SetJoints:
-    """A pose in the goal: only a mobile robot's base can be given one."""
+def goal_pose(item: st.Placed, mobile: dict[str, str], kinds: dict[str, str]) -> SetJoints:
+    """A pose in the goal: only a mobile robot's base can be given one (`kinds`: model name -> its kind)."""
     name = item.model.text
     if name not in mobile:
+        kind = kinds.get(name)
+        if kind == "robot":
+            hint = (
+                f"a robot on a fixed base stays where the scene puts it: give its joints values "
+                f"(`{name}.<joint> = 90 deg`), or leave it `{name} free`"
+            )
+        elif kind == "environment":
+            hint = "an environment stays where the scene puts it: remove this line"
+        else:
+            hint = (
+                f"an object rests on a surface: `{name} on <model>.<surface> at (x, y) [yaw a]`; "
+                "a joint takes a value: `door.hinge = 70 deg`"
+            )
         raise CompileError(
             f"{name!r} cannot be given a pose in the goal: only a mobile robot's base can",
             item.span,
-            f"an object rests on a surface: `{name} on <model>.<surface> at (x, y) [yaw a]`; "
-            "a joint takes a value: `door.hinge = 70 deg`",
+            hint,
         )
     return base_pose(item, mobile[name])
 

@@ -17,6 +17,7 @@ from .check import (
     approach_warnings,
     check_contact_sides,
     check_free,
+    check_held_on_the_way,
     check_moves,
     check_reach,
     check_reachable,
@@ -74,6 +75,8 @@ def compile_task(path: str, visuals: bool = True) -> CompiledTask:
     goal_name = goal_state_name(spec, resolved.goal_grasps, resolved.goal_rests)
     data = graph_data(spec)
     check_reachable(task, data, start_name, goal_name)
+    handles = {h.name: h.object for h in spec.handles}
+    check_held_on_the_way(task, data, start_name, goal_name, facts.moved(), handles)
     data, pruned = prune(data, start_name, goal_name)
     graph = bind(data, ProjectorFactory(scene, spec), robot_wide)
     start_state, goal_state = graph.by_name[start_name], graph.by_name[goal_name]

@@ -212,6 +212,8 @@ GOLDEN_CASES = {
     "all_probabilities_zero_by_edge": (
         task(more='probabilities {\n    "transit" 0\n    "ur5.gripper grasps box.top" 0\n}'),
     ),
+    "grasp_probability_zero_by_kind": (task(more="probabilities {\n    grasp 0\n}"),),
+    "grasp_probability_zero_by_edge": (task(more='probabilities {\n    "ur5.gripper grasps box.top" 0\n}'),),
     # collisions at the start point at the scene block, in the goal at the goal block
     # inputs that would take the compiler's time or memory: refused before they are read or expanded
     "import_of_dev_zero": (task(imports=PICK_IMPORTS + ', "/dev/zero"'),),
@@ -396,6 +398,16 @@ def test_all_probabilities_zero_out_of_a_state_hints_its_transitions(workdir, ca
     err, text = case_error(workdir, case)
     assert "transit" in err.hint and "grasp" in err.hint
     assert located(err, text, "grasp" if case.endswith("kind") else '"ur5.gripper grasps box.top" 0')
+
+
+@pytest.mark.parametrize("case", ["grasp_probability_zero_by_kind", "grasp_probability_zero_by_edge"])
+def test_a_goal_that_moves_an_object_no_allowed_way_grasps_is_refused_at_its_statement(workdir, case):
+    """The box moves on the table it stands on: its goal is the start's own state, reached by standing still,
+    but it only leaves its leaf held, and every grasp of it has probability 0 (`plan check` said ok, and
+    `plan` searched to its limit)."""
+    err, text = case_error(workdir, case)
+    assert "the goal moves box" in err.message and "probability above 0" in err.hint
+    assert located(err, text, "box on table.top at (-0.1, 0.25)")
 
 
 def test_joint_limit_error_states_units(workdir):

@@ -12,7 +12,7 @@ from .contacts import check_contact_sides
 from .facts import Facts
 from .moves import check_moves
 from .reach import check_reach
-from .reachability import check_reachable
+from .reachability import check_held_on_the_way, check_reachable
 
 __all__ = [
     "Facts",
@@ -21,5 +21,6 @@ __all__ = [
     "check_free",
     "check_moves",
     "check_reach",
+    "check_held_on_the_way",
     "check_reachable",
 ]

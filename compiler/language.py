@@ -46,6 +46,8 @@ class PlannerSetting:
     positive: bool
     example: str
     note: str
+    bounds: tuple[float, float] | None = None  # the values allowed, both ends included (None: any)
+    why: str = ""  # why the bounds, for the hint
 
     @property
     def type(self) -> type:
@@ -65,7 +67,16 @@ SETTINGS = {
         PlannerSetting("seed", "seed", None, False, "seed 3", "draws other samples"),
         PlannerSetting("time_limit", "time_limit", TIME_UNITS, True, "time_limit 30 s", "stops the search"),
         PlannerSetting("iterations", "max_iterations", None, True, "iterations 5000", "stops the search"),
-        PlannerSetting("step", "step", None, True, "step 0.3", "is the longest extension inside a leaf"),
+        PlannerSetting(
+            "step",
+            "step",
+            None,
+            True,
+            "step 0.3",
+            "is the longest extension inside a leaf",
+            (1e-3, 100.0),
+            "a step below 1 mm would take millions of extensions to cross a leaf",
+        ),
         PlannerSetting("adaptive", "adaptive", None, False, "adaptive 1", "learns the probabilities"),
         PlannerSetting("sequence", "sequence", None, False, "sequence 0", "plans every object at once"),
         PlannerSetting(
@@ -75,6 +86,9 @@ SETTINGS = {
             True,
             "max_acceleration 1.5",
             "limits every joint [/s²]",
+            (1e-3, 1e4),
+            "every joint's acceleration limit, in rad/s² or m/s²: below 0.001 the time parameterisation "
+            "(TOPP-RA) fails numerically, above 10000 no actuator follows",
         ),
     )
 }

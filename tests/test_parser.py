@@ -292,6 +292,8 @@ CHECKED_MISTAKES = {
     "fractional_seed": "planner {\n    seed 3.5\n}\n",
     "fractional_iterations": "planner {\n    iterations 2500.5\n}\n",
     "zero_iterations": "planner {\n    iterations 0\n}\n",
+    "acceleration_too_small_to_time": "planner {\n    max_acceleration 1e-9\n}\n",
+    "step_below_a_millimetre": "planner {\n    step 1e-6\n}\n",
     "unknown_angle_unit": "scene {\n    box on table.top at (0.1, 0.2) yaw 30 degrees\n}\n",
     "unknown_time_unit": "planner {\n    time_limit 30 sec\n}\n",
     "unknown_length_unit": "scene {\n    ur5 at (0, 0, 31 in)\n}\n",

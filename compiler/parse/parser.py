@@ -222,6 +222,13 @@ class _ToSyntax(Values):
         ):
             kind = f"a {'positive' if s.positive else 'non-negative'} {'whole ' if s.whole else ''}number"
             raise self._error(f"{key} must be {kind}, got {q.text}", q.span, f"write e.g. {s.example}")
+        if s.bounds is not None and not s.bounds[0] <= number.value <= s.bounds[1]:
+            low, high = s.bounds
+            raise self._error(
+                f"{key} must be from {low:g} to {high:g}, got {q.text}",
+                q.span,
+                f"{s.why}; write e.g. {s.example}",
+            )
         if s.type is bool and number.value not in (0.0, 1.0):
             hint = f"{s.example} {s.note}"
             raise self._error(f"{key} is 0 or 1, got {q.text}", q.span, hint)

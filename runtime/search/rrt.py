@@ -1,6 +1,7 @@
 """The constrained RRT through the constraint graph (Algorithm 6.2 with the extension of Algorithm 4.2): the
 search loop, one Planner (planner.py). Its parts: the trees (forest.py), extension (extension.py), the goal's
-roots (roots.py), joining (joining.py), the transition policy (policy.py) and the solution (solution.py)."""
+roots (roots.py), joining (joining.py), the goal met by the start tree alone (goal_check.py), the transition
+policy (policy.py) and the solution (solution.py)."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ from .diagnosis import Attempts, diagnose
 from .extension import Extender, ProjectionStart
 from .focus import StateFocus
 from .forest import Forest
+from .goal_check import GoalCheck
 from .joining import TreeJoiner
 from .observer import Observer
 from .placements import PlacementBias
@@ -89,6 +91,8 @@ class ConstrainedRRT:
             self.joiner,
             self.attempts,
         )
+        self.goal_check = GoalCheck(problem.goal, self.steer)
+        self._reached = None  # (start node, None, []) once a node _grow_start added meets the goal
         self._prepare()
 
     def _prepare(self) -> None:
@@ -102,19 +106,20 @@ class ConstrainedRRT:
         return result
 
     def search(self, polish: bool = False) -> PlanResult:
-        """Search the trees until they join or the budget ends; `polish`: the solution shortcut, shortened
+        """Search the trees until they join, or the start tree reaches a goal configuration (the goal leaving
+        coordinates free: goal_check.py), or the budget ends; `polish`: the solution shortcut, shortened
         and timed (solution.py), else its segments as the trees hold them (a part of a longer plan that is
         polished whole: sequence.py). The observer's on_start and on_finish are the caller's."""
         t0 = time.perf_counter()
         self.forest.add_root(START, self.problem.q_start, self.problem.start_state)
         self.goal_roots.add()
-        found = self.goal_roots.connect()
+        found = self.goal_roots.connect() or self._reached
         iteration = 0
         while found is None and iteration < self.settings.max_iterations:
             if time.perf_counter() - t0 > self.settings.time_limit:
                 break
             iteration += 1
-            found = self._one_step(iteration) or self.goal_roots.more(iteration)
+            found = self._one_step(iteration) or self.goal_roots.more(iteration) or self._reached
             self.observer.on_iteration(iteration, self.trees)
         planning_time = time.perf_counter() - t0
         segments, found_stats = [], {}
@@ -133,6 +138,7 @@ class ConstrainedRRT:
             iterations=iteration,
             total_time_s=time.perf_counter() - t0,
             collision_checks=self.checker.checks,
+            goal_checks=self.goal_check.checked,
             placements_biased=self.placements.biased,
             grasps_redirected=self.placements.redirected,
             focused_iterations=self.focus.focused,
@@ -161,9 +167,17 @@ class ConstrainedRRT:
                 self._record(tree, state_name, k, transitions[k], new)
                 if new is not None:
                     self.observer.on_extend(iteration, tree, new)
-                    found = self.joiner.connect(tree, new)
+                    found = self._meets_goal(tree, new) or self.joiner.connect(tree, new) or self._reached
                     if found:
                         return found
+        return None
+
+    def _meets_goal(self, tree: Tree, new: int):
+        """(new, None, []) when node `new` of the start tree is a goal configuration: the solution is the
+        start tree's path to it, no goal tree part (solution.raw_path); else None."""
+        node = tree.nodes[new]
+        if tree.index == START and self.goal_check.met(node.q, node.state):
+            return new, None, []
         return None
 
     def _record(self, tree: Tree, state_name: str, k: int, transition: Transition, new: int | None) -> None:
@@ -180,7 +194,8 @@ class ConstrainedRRT:
         """What a failed join made inside a leaf of the start tree, kept as a node (see TreeJoiner)."""
         tree = self.trees[START]
         self.counters["join_progress"] += 1
-        self.forest.add(tree, parent, segment.configurations[-1], tree.nodes[parent].state, [segment])
+        new = self.forest.add(tree, parent, segment.configurations[-1], tree.nodes[parent].state, [segment])
+        self._reached = self._reached or self._meets_goal(tree, new)
 
 
 def prepare(graph: ConstraintGraph, steer: Steering) -> None:

@@ -41,9 +41,13 @@ class ConstrainedRRT:
         settings: PlannerSettings,
         observer: Observer | None = None,
         steer: Steering | None = None,
+        goal_check: bool = True,
     ):
         """`steer`: a steering (and its collision checker) on the problem's scene to share with other runs
-        on it, whose constraint sets and broadphases are then built once (sequence.py); None: new ones."""
+        on it, whose constraint sets and broadphases are then built once (sequence.py); None: new ones.
+        `goal_check`: a start-tree node that meets the goal ends the search (goal_check.py); off, only the
+        trees' joining does (a move of the sequence, whose goal root is the robot where the move started:
+        joining it is the retreat the next move needs)."""
         self.problem = problem
         self.settings = settings
         self.observer = observer or Observer()
@@ -91,7 +95,7 @@ class ConstrainedRRT:
             self.joiner,
             self.attempts,
         )
-        self.goal_check = GoalCheck(problem.goal, self.steer)
+        self.goal_check = GoalCheck(problem.goal, self.steer) if goal_check else None
         self._reached = None  # (start node, None, []) once a node _grow_start added meets the goal
         self._prepare()
 
@@ -138,7 +142,7 @@ class ConstrainedRRT:
             iterations=iteration,
             total_time_s=time.perf_counter() - t0,
             collision_checks=self.checker.checks,
-            goal_checks=self.goal_check.checked,
+            goal_checks=self.goal_check.checked if self.goal_check is not None else 0,
             placements_biased=self.placements.biased,
             grasps_redirected=self.placements.redirected,
             focused_iterations=self.focus.focused,
@@ -176,7 +180,7 @@ class ConstrainedRRT:
         """(new, None, []) when node `new` of the start tree is a goal configuration: the solution is the
         start tree's path to it, no goal tree part (solution.raw_path); else None."""
         node = tree.nodes[new]
-        if tree.index == START and self.goal_check.met(node.q, node.state):
+        if self.goal_check is not None and tree.index == START and self.goal_check.met(node.q, node.state):
             return new, None, []
         return None
 

@@ -284,7 +284,8 @@ class SequencedPlanner:
                 keep = holding[1] if holding and holding[0] is not move.placed else None
                 graph = self._graph(move.placed, keep, state)
                 problem = replace(_from(self.problem, q, state, goal), graph=graph)
-                result = self._run(problem, min(share - spent, left), runs, budget)
+                final = last and move.kind == "goal"  # its goal the task's: met by the start tree, it is met
+                result = self._run(problem, min(share - spent, left), runs, budget, final)
                 moves.append(_move_stats(move, result))
                 if result.solved:
                     return move, result
@@ -306,9 +307,17 @@ class SequencedPlanner:
         left = self.settings.time_limit - (time.perf_counter() - t0)
         return self._run(_from(self.problem, q, state, self.problem.goal), left, runs)
 
-    def _run(self, problem: Problem, limit: float, runs: list[PlanResult], budget: int | None = None):
+    def _run(
+        self,
+        problem: Problem,
+        limit: float,
+        runs: list[PlanResult],
+        budget: int | None = None,
+        goal_check: bool = True,
+    ):
         """One search, with its own seed (the task's and the search's index), `limit` [s] and at most
-        `budget` iterations (None: those left); kept in `runs`."""
+        `budget` iterations (None: those left); kept in `runs`. `goal_check` off (a move but the last): only
+        the trees' joining ends it, so the robot retreats to where the move started (rrt.py)."""
         seed = int(np.random.SeedSequence((self.settings.seed, len(runs))).generate_state(1)[0])
         iterations = max(0, min(self._iterations(runs), budget or self.settings.max_iterations))
         settings = replace(
@@ -320,7 +329,8 @@ class SequencedPlanner:
         )
         self.observer.on_stage(problem)
         offset = sum(int(r.stats.get("iterations", 0)) for r in runs)
-        result = ConstrainedRRT(problem, settings, _Later(self.observer, offset), self.steer).search()
+        observer = _Later(self.observer, offset)
+        result = ConstrainedRRT(problem, settings, observer, self.steer, goal_check).search()
         runs.append(result)
         return result
 

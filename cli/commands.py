@@ -4,6 +4,7 @@ export; each calls the compiler and the runtime and prints what they found."""
 from __future__ import annotations
 
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -21,6 +22,7 @@ from .usage import (
     output_path,
     positive_seconds,
     spec_path,
+    writing,
 )
 
 
@@ -82,7 +84,8 @@ def run(args) -> int:
         data = plan_to_json(
             compiled.problem, result, args.spec, compiled.resolved.text, compiled.settings.seed
         )
-        write_plan(out, data)
+        with writing("--out", out):
+            write_plan(out, data)
     except BaseException:  # Ctrl-C, SIGTERM, a fault: no half-written recording left behind
         if recorder is not None:
             recorder.discard()
@@ -153,7 +156,8 @@ def _run_portfolio(args, spec: Path, out: Path) -> int:
     chosen = outcome.winner or min((r for r in outcome.results if "data" in r), key=lambda r: r["index"])
     data = chosen["data"]
     data["stats"]["portfolio"] = record(outcome)
-    write_plan(out, data)
+    with writing("--out", out):
+        write_plan(out, data)
     w = outcome.winner
     if w is not None:
         _say(
@@ -287,7 +291,8 @@ def graph(args) -> int:
     if dot is not None:
         from leafwise.runtime.atomic import write_text_atomic
 
-        write_text_atomic(dot, render_dot(compiled.graph))
+        with writing("--dot", dot):
+            write_text_atomic(dot, render_dot(compiled.graph))
     return EXIT_SOLVED
 
 
@@ -359,15 +364,35 @@ def export(args) -> int:
 
     path = input_file(args.plan, "a plan file", "give a plan file written by `plan SPEC`")
     stem = path.name.removesuffix(".json").removesuffix(".plan")
-    out = Path(args.out) if args.out else path.parent
-    if out.suffix == f".{args.format}":
-        out = output_path("--out", out, path, f"{stem}.{args.format}")
-    else:
-        out = output_folder("--out", out, "trajectories/")
+    out = _export_out(args, path, stem)
     data = read_plan(path)
     if not data.get("solved"):
         print(f"{args.plan}: the plan is unsolved: it holds no trajectory to export", file=sys.stderr)
         return EXIT_UNSOLVED
-    for written in write_trajectories(data, args.plan, args.format, out, stem):
-        _say(args, f"trajectory: {written}")
+    with writing("--out", out):
+        for written in write_trajectories(data, args.plan, args.format, out, stem):
+            _say(args, f"trajectory: {written}")
     return EXIT_SOLVED
+
+
+def _export_out(args, plan: Path, stem: str) -> Path:
+    """Where `plan export` writes: a file named with --format's extension, else a folder (one ending in `/`,
+    or any other name); a name with the other format's extension (`--format csv --out x.jsonl`) is a mistake,
+    not a folder named x.jsonl."""
+    from leafwise.runtime.plan.export import FORMATS as EXPORT_FORMATS
+
+    fmt = args.format
+    if args.out is None:
+        return output_folder("--out", plan.parent, "trajectories/")
+    suffix = Path(args.out).suffix
+    if args.out.endswith(("/", os.sep)) or suffix != f".{fmt}":
+        others = [f for f in EXPORT_FORMATS if f != fmt and suffix == f".{f}"]
+        if others and not args.out.endswith(("/", os.sep)):
+            raise UsageError(
+                f"--out {args.out} is a .{others[0]} file name, but --format is {fmt}",
+                None,
+                f"--format {others[0]} --out {args.out}, or --out {Path(args.out).with_suffix('.' + fmt)}"
+                f" (a folder: --out {Path(args.out).with_suffix('')}/)",
+            )
+        return output_folder("--out", args.out, "trajectories/")
+    return output_path("--out", args.out, plan, f"{stem}.{fmt}")

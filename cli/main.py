@@ -128,7 +128,30 @@ def _args(argv: list[str]) -> argparse.Namespace:
             "usage: plan SPEC.task [--seed N] [--out PLAN] "
             "[--rrd REC] [--time-limit S] [--quiet]; or plan check|graph|verify|export|sweep ...",
         )
+    _no_empty_values(parser.subcommands.choices[args.command], args)
     return args
+
+
+def _no_empty_values(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """An empty argument (`--out ""`, `plan ""`) is a mistake, not the flag left out: a script's unset
+    variable would otherwise write to the default place, or nowhere."""
+    for action in parser._actions:
+        value = getattr(args, action.dest, None)
+        if not isinstance(value, str) or value.strip():
+            continue
+        if action.option_strings:
+            name = max(action.option_strings, key=len)
+            hint = f"give {name} a value, or leave the flag out for its default"
+        else:
+            name = action.dest.upper()
+            hint = _POSITIONAL_HINTS.get(action.dest, f"give {name}")
+        raise UsageError(f"{name} is empty ({value!r})", None, hint)
+
+
+_POSITIONAL_HINTS = {
+    "spec": "give the path of a .task file, e.g. specs/door.task",
+    "plan": "give a plan file written by `plan SPEC`",
+}
 
 
 def _terminate(signum, frame):

@@ -15,7 +15,7 @@ from leafwise.sweep.config import SweepConfig
 from leafwise.sweep.grid import DEFAULT_VALUES
 
 from .progress import SweepProgress
-from .usage import interrupted_exit, output_folder, positive_seconds, spec_path
+from .usage import interrupted_exit, output_folder, positive_seconds, spec_path, writing
 
 EXIT_DONE, EXIT_RUN_ERRORS = 0, 1
 NO_PLOTS = "no plots: matplotlib is not installed (pip install 'leafwise[sweep]')"
@@ -114,12 +114,14 @@ def sweep(args) -> int:
     runs = prepare(cfg)
     enabled = sys.stderr.isatty() and not args.quiet
     try:
-        outcome = run_sweep(cfg, runs, progress=lambda total: SweepProgress(total, enabled=enabled))
+        with writing("--out", cfg.out):
+            outcome = run_sweep(cfg, runs, progress=lambda total: SweepProgress(total, enabled=enabled))
     except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM
         print(f"\ninterrupted: the runs done are in {runs.path}; the same command resumes", file=sys.stderr)
         return interrupted_exit(err)
     say = (lambda _: None) if args.quiet else print
-    say(write_report(cfg, outcome.cells, outcome.held_rows).rstrip())
-    plots = write_figures(cfg, outcome.cells)
+    with writing("--out", cfg.out):
+        say(write_report(cfg, outcome.cells, outcome.held_rows).rstrip())
+        plots = write_figures(cfg, outcome.cells)
     say(NO_PLOTS if plots is None else "plots: " + ", ".join(str(p) for p in plots))
     return EXIT_RUN_ERRORS if outcome.run_errors else EXIT_DONE

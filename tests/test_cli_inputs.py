@@ -65,6 +65,42 @@ CASES = [
     ("dot_is_the_spec", ["graph", "door.task", "--dot", "door.task"], "--dot door.task is the spec itself"),
     ("sweep_out_is_a_file", ["sweep", DOOR, "--out", "f"], "--out f is a file, not a folder"),
     ("sweep_out_parent_is_a_file", ["sweep", DOOR, "--out", "f/sw"], "f is a file, not a folder"),
+    ("out_ends_in_a_slash", [DOOR, "--out", "new/"], "--out new/ ends in '/': it names a folder"),
+    ("rrd_ends_in_a_slash", [DOOR, "--rrd", "d/"], "--rrd d/ ends in '/'"),
+    ("dot_ends_in_a_slash", ["graph", DOOR, "--dot", "new/"], "--dot new/ ends in '/'"),
+    ("out_name_too_long", [DOOR, "--out", "a" * 300 + ".json"], "its file name is 305 bytes long"),
+    ("out_name_too_long_for_its_temporary", [DOOR, "--out", "a" * 250], "less the 14 its temporary"),
+    ("rrd_folder_name_too_long", [DOOR, "--rrd", "a" * 300 + "/r.rrd"], "the folder name a"),
+    ("sweep_out_name_too_long", ["sweep", DOOR, "--out", "s" * 300], "is 300 bytes long"),
+    ("spec_name_too_long", ["a" * 300 + ".task"], "file name too long"),
+    *[
+        (f"{name}_in_{root.strip('/')}", [*argv[:-1], f"{root}/{argv[-1]}"], f"cannot write into {root}")
+        for root in ("/proc", "/sys")
+        if Path(root).is_dir()
+        for name, argv in [
+            ("out", [DOOR, "--no-rrd", "--out", "a.json"]),
+            ("rrd", [DOOR, "--rrd", "a.rrd"]),
+            ("dot", ["graph", DOOR, "--dot", "g.dot"]),
+            ("export_out", ["export", "plan.json", "--out", "x.csv"]),
+            ("sweep_out", ["sweep", DOOR, "--out", "sw"]),
+        ]
+    ],
+    ("export_out_of_the_other_format", ["export", "plan.json", "--out", "x.jsonl"], "but --format is csv"),
+    # empty values: a mistake, not the flag left out
+    *[
+        (f"{flag.strip('-')}_empty", [*argv, flag, ""], f"{flag} is empty")
+        for flag, argv in [
+            ("--out", [DOOR]),
+            ("--rrd", [DOOR]),
+            ("--dot", ["graph", DOOR]),
+            ("--task", ["verify", "plan.json"]),
+            ("--out", ["export", "plan.json"]),
+            ("--out", ["sweep", DOOR]),
+            ("--cluster", [DOOR]),
+        ]
+    ],
+    ("spec_empty", [""], "SPEC is empty"),
+    ("verify_plan_empty", ["verify", ""], "PLAN is empty"),
     # flags
     *[
         (
@@ -135,6 +171,21 @@ def test_a_missing_output_folder_is_created(capsys, place):
     assert code in (0, 1), capsys.readouterr().err
     assert (place / "new/deeper/p.json").is_file() and (place / "other/r.rrd").is_file()
     assert not [p for p in files(place) if p.name.endswith(".tmp")]
+
+
+def test_a_write_that_fails_after_the_work_is_one_message_exit_2(capsys, place, monkeypatch):
+    import errno
+
+    from leafwise.runtime import atomic
+
+    def full(path, text):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(path))
+
+    monkeypatch.setattr(atomic, "write_text_atomic", full)
+    assert main(["graph", str(DOOR), "--dot", "g.dot"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("leafwise: error: cannot write --dot g.dot: no space left on device")
+    assert "hint: " in err and "Traceback" not in err
 
 
 def test_a_crash_while_planning_leaves_no_temporary_recording(place, monkeypatch):

@@ -12,7 +12,9 @@ from leafwise.compiler.compile import compile_task
 from leafwise.errors import LeafwiseError, PlanFileError, UsageError
 
 from .graph_view import render_dot, render_text
+from .plan_shape import plan_problem
 from .progress import Progress
+from .task_inputs import not_inputs, plan_inputs, task_inputs
 from .usage import (
     EXIT_SOLVED,
     EXIT_UNSOLVED,
@@ -80,6 +82,7 @@ def run(args) -> int:
             adaptive=True if args.adaptive else None,
             optimize=args.optimize,
         )
+        not_inputs(task_inputs(compiled), [("--out", out), ("--rrd", rrd)])
         result = plan(compiled, Observers(recorder, progress))
         data = plan_to_json(
             compiled.problem, result, args.spec, compiled.resolved.text, compiled.settings.seed
@@ -140,6 +143,7 @@ def _run_portfolio(args, spec: Path, out: Path) -> int:
             "record the winner afterwards with `plan SPEC --seed <its seed>`",
         )
     compiled = _compiled(spec)  # a mistake in the task is the user's: said once, here
+    not_inputs(task_inputs(compiled), [("--out", out)])
     first = args.seed if args.seed is not None else compiled.settings.seed
     settings = {
         "time_limit": args.time_limit,
@@ -286,6 +290,7 @@ def graph(args) -> int:
     spec = spec_path(args.spec)
     dot = output_path("--dot", args.dot, spec, f"{spec.stem}.dot") if args.dot else None
     compiled = _compiled(spec)  # the graph needs no meshes to show
+    not_inputs(task_inputs(compiled), [("--dot", dot)])
     print(render_text(compiled.graph), end="")
     print(_pruned(compiled.pruned))
     if dot is not None:
@@ -343,8 +348,9 @@ def verify(args) -> int:
     try:
         report = verify_plan(data, compiled.problem)
     except (KeyError, TypeError, ValueError, AttributeError, IndexError) as err:  # a key of the wrong kind
+        why = plan_problem(data) or f"{type(err).__name__}: {err}"
         raise PlanFileError(
-            f"{args.plan}: not a plan file: {err!r}", None, "give a plan file written by `plan SPEC`"
+            f"{args.plan}: not a plan file: {why}", None, "give a plan file written by `plan SPEC`"
         ) from err
     if report.ok and not data.get("solved"):
         print(f"{args.plan}: the plan is unsolved: it holds no motion to verify", file=sys.stderr)
@@ -369,6 +375,16 @@ def export(args) -> int:
     if not data.get("solved"):
         print(f"{args.plan}: the plan is unsolved: it holds no trajectory to export", file=sys.stderr)
         return EXIT_UNSOLVED
+    problem = plan_problem(data)  # a NaN, time running backwards: what `plan verify` refuses
+    if problem is not None:
+        raise PlanFileError(
+            f"{args.plan}: not a plan to export: {problem}",
+            None,
+            "export a plan written by `plan SPEC` (`plan verify PLAN` checks it against its task)",
+        )
+    robots = [m.get("name") for m in data["scene"]["models"] if m.get("kind") == "robot"]
+    files = [out] if out.suffix == f".{args.format}" else [out / f"{stem}.{r}.{args.format}" for r in robots]
+    not_inputs(plan_inputs(data), [("--out", f) for f in files])
     with writing("--out", out):
         for written in write_trajectories(data, args.plan, args.format, out, stem):
             _say(args, f"trajectory: {written}")

@@ -15,6 +15,7 @@ from leafwise.sweep.config import SweepConfig
 from leafwise.sweep.grid import DEFAULT_VALUES
 
 from .progress import SweepProgress
+from .task_inputs import not_among_inputs, task_inputs
 from .usage import interrupted_exit, output_folder, positive_seconds, spec_path, writing
 
 EXIT_DONE, EXIT_RUN_ERRORS = 0, 1
@@ -111,7 +112,7 @@ def sweep(args) -> int:
     from leafwise.sweep.report import write_figures, write_report
 
     cfg = config(args)
-    runs = prepare(cfg)
+    runs = prepare(cfg, check=lambda compiled: not_among_inputs(task_inputs(compiled), "--out", cfg.out))
     enabled = sys.stderr.isatty() and not args.quiet
     try:
         with writing("--out", cfg.out):

@@ -45,12 +45,15 @@ class Outcome:
         return any(r["error"] for r in self.rows)
 
 
-def prepare(cfg: SweepConfig) -> RunsFile:
-    """Compile the spec once (a mistake in it is reported once, not in every run) and find runs.csv in
-    cfg.out; a runs.csv of another experiment there raises a UsageError."""
+def prepare(cfg: SweepConfig, check=None) -> RunsFile:
+    """Compile the spec once (a mistake in it is reported once, not in every run), `check(compiled)` it
+    when given (the cli: --out among the task's files), and find runs.csv in cfg.out; a runs.csv of another
+    experiment there raises a UsageError."""
     from leafwise.compiler.compile import compile_task
 
-    compile_task(str(cfg.spec), visuals=False)
+    compiled = compile_task(str(cfg.spec), visuals=False)
+    if check is not None:
+        check(compiled)
     runs = RunsFile(cfg.out / "runs.csv")
     check_resumable(runs.read(), cfg)
     return runs

@@ -37,9 +37,51 @@ def place(tmp_path, monkeypatch) -> Path:
     (tmp_path / "f").write_text("x", encoding="utf-8")
     (tmp_path / "empty.json").touch()
     shutil.copy(DOOR, tmp_path / "door.task")
+    for name in ("affordances/ur5.yaml", "affordances/door.yaml", "models/door.urdf"):  # what door.task reads
+        (tmp_path / name).parent.mkdir(exist_ok=True)
+        shutil.copy(SPECS / name, tmp_path / name)
+    shutil.copy(SPECS / "models/door.urdf", tmp_path / "models/r.csv")  # the URDF of csv_urdf.json's robot
     (tmp_path / "plan.json").write_text('{"format": "leafwise.plan/2"}', encoding="utf-8")
+    for name, change in TIMED_PLANS.items():
+        data = timed_plan(tmp_path / "door.task")
+        change(data)
+        (tmp_path / f"{name}.json").write_text(json.dumps(data), encoding="utf-8")  # NaN as JSON's NaN
     monkeypatch.chdir(tmp_path)
     return tmp_path
+
+
+def timed_plan(task: Path) -> dict:
+    """A small `leafwise.plan/3` plan of one robot of one joint, made for `task`, that export takes."""
+    import hashlib
+
+    return {
+        "format": "leafwise.plan/3",
+        "task": str(task),
+        "task_file": str(task),
+        "task_sha256": hashlib.sha256(task.read_bytes()).hexdigest(),
+        "seed": 1,
+        "solved": True,
+        "stats": {},
+        "scene": {"models": [{"name": "r", "kind": "robot", "urdf": "models/door.urdf", "prefix": "r/"}]},
+        "joints": [{"name": "r/j", "nq": 1, "nv": 1, "model": "r"}],
+        "segments": [
+            {"configurations": [[0.0], [0.1]], "times": [0.0, 1.0], "velocities": [[0.0], [0.0]]},
+            {"configurations": [[0.1], [0.2]], "times": [1.0, 2.0], "velocities": [[0.0], [0.0]]},
+        ],
+    }
+
+
+TIMED_PLANS = {  # name -> what breaks the plan timed_plan makes
+    "timed": lambda d: None,
+    "csv_urdf": lambda d: d["scene"]["models"][0].__setitem__("urdf", "models/r.csv"),
+    "nan": lambda d: d["segments"][1]["configurations"][0].__setitem__(0, float("nan")),
+    "backwards": lambda d: d["segments"][1].__setitem__("times", [1.0, 0.5]),
+    "late_start": lambda d: d["segments"][1].__setitem__("times", [1.5, 2.0]),
+    "null_segment": lambda d: d["segments"].__setitem__(0, None),
+    "no_velocities": lambda d: d["segments"][0].pop("velocities"),
+    "short_configuration": lambda d: d["segments"][0]["configurations"][1].clear(),
+    "word_in_a_configuration": lambda d: d["segments"][0]["configurations"][1].__setitem__(0, "a"),
+}
 
 
 # (id, command line in `place`, what the message says); DOOR is the spec unless the line names door.task
@@ -86,6 +128,59 @@ CASES = [
         ]
     ],
     ("export_out_of_the_other_format", ["export", "plan.json", "--out", "x.jsonl"], "but --format is csv"),
+    # outputs over the task's own inputs
+    *[
+        (name, [*argv, flag, target], f"{flag} {target} is a file the task reads ({what}")
+        for name, argv, flag, target, what in [
+            (
+                "out_is_an_imported_file",
+                ["door.task", "--no-rrd"],
+                "--out",
+                "affordances/door.yaml",
+                "imported",
+            ),
+            ("out_is_a_urdf", ["door.task", "--no-rrd"], "--out", "models/door.urdf", "the URDF of door"),
+            (
+                "rrd_is_an_imported_file",
+                ["door.task"],
+                "--rrd",
+                "affordances/ur5.yaml",
+                "imported by door.task",
+            ),
+            ("dot_is_an_imported_file", ["graph", "door.task"], "--dot", "affordances/ur5.yaml", "imported"),
+            (
+                "portfolio_out_is_a_urdf",
+                ["door.task", "--portfolio", "2"],
+                "--out",
+                "models/door.urdf",
+                "the URDF",
+            ),
+            (
+                "export_out_is_the_plans_urdf",
+                ["export", "csv_urdf.json"],
+                "--out",
+                "models/r.csv",
+                "the URDF of r",
+            ),
+        ]
+    ],
+    (
+        "sweep_out_among_the_tasks_files",
+        ["sweep", "door.task", "--out", "affordances"],
+        "the task's own files",
+    ),
+    # plan files export refuses (what verify refuses), and verify names what is wrong
+    ("export_a_nan", ["export", "nan.json"], "segments[1].configurations[0][0] is nan"),
+    ("export_time_backwards", ["export", "backwards.json"], "segments[1].times[1] is 0.5 s, before times[0]"),
+    ("export_a_late_segment", ["export", "late_start.json"], "the previous segment ended at 1 s"),
+    (
+        "export_a_null_segment",
+        ["export", "null_segment.json"],
+        "segments[0] is null or missing, not an object",
+    ),
+    ("export_no_velocities", ["export", "no_velocities.json"], "segments[0].velocities is null or missing"),
+    ("export_a_short_row", ["export", "short_configuration.json"], "has 0 numbers, not 1"),
+    ("export_a_word", ["export", "word_in_a_configuration.json"], "[1][0] is 'a', not a number"),
     # empty values: a mistake, not the flag left out
     *[
         (f"{flag.strip('-')}_empty", [*argv, flag, ""], f"{flag} is empty")
@@ -186,6 +281,26 @@ def test_a_write_that_fails_after_the_work_is_one_message_exit_2(capsys, place, 
     err = capsys.readouterr().err
     assert err.startswith("leafwise: error: cannot write --dot g.dot: no space left on device")
     assert "hint: " in err and "Traceback" not in err
+
+
+def test_export_takes_the_timed_plan_the_bad_cases_break(capsys, place):
+    assert main(["export", "timed.json", "--out", "t.csv", "--quiet"]) == 0, capsys.readouterr().err
+    assert (place / "t.csv").read_text().splitlines()[0] == "time,segment,j,v:j"
+
+
+def test_verify_names_what_is_wrong_in_a_plan_it_cannot_walk(capsys, place, monkeypatch):
+    from leafwise.runtime.plan import verify
+
+    def walk(data, problem):  # as verify_plan does on a segment that is null
+        return data["segments"][0].get("edge")
+
+    monkeypatch.setattr(verify, "verify_plan", walk)
+    assert main(["verify", "null_segment.json"]) == 2
+    err = capsys.readouterr().err
+    assert (
+        "not a plan file: segments[0] is null or missing, not an object" in err
+        and "AttributeError" not in err
+    )
 
 
 def test_a_crash_while_planning_leaves_no_temporary_recording(place, monkeypatch):

@@ -18,6 +18,7 @@ from .task_inputs import not_inputs, plan_inputs, task_inputs
 from .usage import (
     EXIT_SOLVED,
     EXIT_UNSOLVED,
+    cluster_address,
     distinct_outputs,
     input_file,
     output_folder,
@@ -126,12 +127,8 @@ def _run_portfolio(args, spec: Path, out: Path) -> int:
     from leafwise.sweep.portfolio import portfolio, record
 
     k = args.portfolio if args.portfolio is not None else 1
-    if args.cluster is not None and "://" not in args.cluster:
-        raise UsageError(
-            f"--cluster wants a scheduler address, not {args.cluster!r}",
-            None,
-            "e.g. --cluster tcp://127.0.0.1:8786",
-        )
+    if args.cluster is not None:
+        cluster_address(args.cluster)
     if not 1 <= k <= 64:
         raise UsageError(
             f"--portfolio must be from 1 to 64, not {k}", None, "e.g. --portfolio 2 (one per core)"

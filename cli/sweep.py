@@ -16,7 +16,7 @@ from leafwise.sweep.grid import DEFAULT_VALUES
 
 from .progress import SweepProgress
 from .task_inputs import not_among_inputs, task_inputs
-from .usage import interrupted_exit, output_folder, positive_seconds, spec_path, writing
+from .usage import cluster_address, interrupted_exit, output_folder, positive_seconds, spec_path, writing
 
 EXIT_DONE, EXIT_RUN_ERRORS = 0, 1
 NO_PLOTS = "no plots: matplotlib is not installed (pip install 'leafwise[sweep]')"
@@ -73,12 +73,8 @@ def config(args) -> SweepConfig:
     jobs = (os.cpu_count() or 1) if args.jobs is None else args.jobs
     if jobs < 1:
         raise UsageError(f"--jobs must be at least 1, not {jobs}", None, "e.g. --jobs 4")
-    if args.cluster is not None and "://" not in args.cluster:
-        raise UsageError(
-            f"--cluster wants a scheduler address, not {args.cluster!r}",
-            None,
-            "e.g. --cluster tcp://127.0.0.1:8786",
-        )
+    if args.cluster is not None:
+        cluster_address(args.cluster)
     held = args.seeds if args.held_out is None else args.held_out
     if held < 1:
         raise UsageError(f"--held-out must be at least 1, not {held}", None, "e.g. --held-out 100")

@@ -8,6 +8,7 @@ import os
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
+from urllib.parse import urlsplit
 
 from leafwise.errors import UsageError
 from leafwise.runtime.atomic import special
@@ -194,6 +195,57 @@ def writing(flag: str, path):
             None,
             f"give {flag} a path in a folder you can write in, with room left",
         ) from err
+
+
+DASK_SCHEMES = (
+    "inproc",
+    "tcp",
+    "tls",
+    "ucx",
+    "ws",
+    "wss",
+)  # distributed.comm.registry's, when not importable
+CLUSTER_HINT = "e.g. --cluster tcp://127.0.0.1:8786, the address `dask scheduler` prints"
+
+
+def cluster_address(text: str) -> str:
+    """A Dask scheduler's address, `scheme://host:port` of a scheme Dask knows and a port from 0 to 65535;
+    else a UsageError (before anything is compiled: Dask's own is `ValueError: unknown address scheme`)."""
+    scheme, sep, rest = text.partition("://")
+    if not sep or not scheme or not rest:
+        raise UsageError(f"--cluster wants a scheduler address, not {text!r}", None, CLUSTER_HINT)
+    schemes = _dask_schemes()
+    if scheme not in schemes:
+        raise UsageError(
+            f"--cluster {text}: {scheme}:// is not a scheme Dask connects with",
+            None,
+            f"Dask's schemes are {', '.join(f'{s}://' for s in schemes)}; {CLUSTER_HINT}",
+        )
+    if scheme == "inproc":
+        raise UsageError(
+            f"--cluster {text}: an inproc:// scheduler lives inside one process: no command reaches it",
+            None,
+            CLUSTER_HINT,
+        )
+    try:
+        parts = urlsplit(f"//{rest}")
+        host = parts.hostname
+        parts.port  # noqa: B018 -- raises ValueError for a port beyond 65535 or not a number
+    except ValueError as err:  # a port out of range or not a number
+        raise UsageError(
+            f"--cluster {text}: the port is not a number from 0 to 65535", None, CLUSTER_HINT
+        ) from err
+    if not host or parts.path not in ("", "/") or parts.query or parts.fragment:
+        raise UsageError(f"--cluster {text}: not {scheme}://HOST:PORT", None, CLUSTER_HINT)
+    return text
+
+
+def _dask_schemes() -> tuple[str, ...]:
+    try:
+        from distributed.comm.registry import backends
+    except ImportError:  # said when the cluster is used: dask[distributed] is not installed
+        return DASK_SCHEMES
+    return tuple(sorted(backends)) or DASK_SCHEMES
 
 
 def distinct_outputs(spec: Path, outputs: list[tuple[str, Path | None]]) -> None:

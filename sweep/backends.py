@@ -6,7 +6,7 @@ from collections import deque
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 
-from leafwise.errors import LeafwiseError, UsageError
+from leafwise.errors import UsageError
 
 from .worker import WORKER_DIED, error_text
 
@@ -112,12 +112,24 @@ def _dask_row(fut, task, killed) -> dict:
 
 
 def dask_client(address: str):
-    """A Client of the Dask scheduler at `address`; one that cannot be reached is a LeafwiseError."""
+    """A Client of the Dask scheduler at `address`; one that cannot be reached, or an address Dask refuses, is
+    a UsageError with a hint."""
     Client = _distributed()[0]
     try:
         return Client(address, timeout="10s")
     except (OSError, TimeoutError) as err:
-        raise LeafwiseError(f"cannot reach the Dask scheduler at {address}: {err}") from err
+        raise UsageError(
+            f"cannot reach the Dask scheduler at {address}: {err}",
+            None,
+            "is a scheduler running there? `dask scheduler` starts one and prints its address (tcp://HOST:8786); "
+            "`dask worker ADDRESS` gives it workers",
+        ) from err
+    except ValueError as err:  # an address Dask cannot parse: `unknown address scheme`
+        raise UsageError(
+            f"--cluster {address}: {err}",
+            None,
+            "e.g. --cluster tcp://127.0.0.1:8786, the address `dask scheduler` prints",
+        ) from err
 
 
 def _distributed():

@@ -181,6 +181,18 @@ CASES = [
     ("export_no_velocities", ["export", "no_velocities.json"], "segments[0].velocities is null or missing"),
     ("export_a_short_row", ["export", "short_configuration.json"], "has 0 numbers, not 1"),
     ("export_a_word", ["export", "word_in_a_configuration.json"], "[1][0] is 'a', not a number"),
+    # Dask scheduler addresses, refused before anything is compiled
+    *[
+        (f"{where}_cluster_{name}", [*argv, "--cluster", address], message)
+        for where, argv in [("portfolio", [DOOR, "--portfolio", "2"]), ("sweep", ["sweep", DOOR])]
+        for name, address, message in [
+            ("http", "http://x", "http:// is not a scheme Dask connects with"),
+            ("no_scheme", "localhost:8786", "--cluster wants a scheduler address"),
+            ("port_too_big", "tcp://127.0.0.1:99999", "the port is not a number from 0 to 65535"),
+            ("no_host", "tcp://:8786", "not tcp://HOST:PORT"),
+            ("inproc", "inproc://x", "lives inside one process"),
+        ]
+    ],
     # empty values: a mistake, not the flag left out
     *[
         (f"{flag.strip('-')}_empty", [*argv, flag, ""], f"{flag} is empty")

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from leafwise.cli.main import main
+from leafwise.errors import UsageError
 from leafwise.sweep.backends import LocalBackend
 from leafwise.sweep.engine import execute
 from leafwise.sweep.grid import RunTask, grid
@@ -183,6 +184,20 @@ def test_tiny_grid_runs_on_a_dask_scheduler(dask_scheduler, tmp_path):
     rows = rows_of(out)
     assert len(rows) == 4 and all(r["solved"] == "true" for r in rows)
     assert (out / "timeouts.png").is_file()
+
+
+def test_an_unreachable_scheduler_is_a_usage_error_with_a_hint(capsys, monkeypatch):
+    import distributed
+
+    from leafwise.sweep.backends import dask_client
+
+    def refused(address, timeout):
+        raise OSError(f"Timed out trying to connect to {address} after 10 s")
+
+    monkeypatch.setattr(distributed, "Client", refused)
+    with pytest.raises(UsageError, match="cannot reach the Dask scheduler at tcp://127.0.0.1:1") as err:
+        dask_client("tcp://127.0.0.1:1")
+    assert "`dask scheduler` starts one" in err.value.hint
 
 
 @pytest.mark.parametrize("always", [False, True], ids=["dies_once_then_solved", "dies_twice_recorded"])

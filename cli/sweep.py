@@ -19,6 +19,9 @@ from .task_inputs import not_among_inputs, task_inputs
 from .usage import cluster_address, interrupted_exit, output_folder, positive_seconds, spec_path, writing
 
 EXIT_DONE, EXIT_RUN_ERRORS = 0, 1
+JOBS_PER_CORE = 4  # --jobs at most this many worker processes per core ...
+MAX_JOBS = 256  # ... and never more (a planner is CPU-bound: beyond the cores, runs only take longer)
+MAX_RUNS = 100_000  # runs in one sweep (the thesis' 49 points × 20 seeds are 980; 100000 of 60 s: 70 days)
 NO_PLOTS = "no plots: matplotlib is not installed (pip install 'leafwise[sweep]')"
 
 
@@ -70,9 +73,7 @@ def config(args) -> SweepConfig:
     if args.seeds < 1:
         raise UsageError(f"--seeds must be at least 1, not {args.seeds}", None, "e.g. --seeds 20")
     positive_seconds("--time-limit", args.time_limit, "60")
-    jobs = (os.cpu_count() or 1) if args.jobs is None else args.jobs
-    if jobs < 1:
-        raise UsageError(f"--jobs must be at least 1, not {jobs}", None, "e.g. --jobs 4")
+    jobs = _jobs(args.jobs)
     if args.cluster is not None:
         cluster_address(args.cluster)
     held = args.seeds if args.held_out is None else args.held_out
@@ -84,10 +85,61 @@ def config(args) -> SweepConfig:
             None,
             f"e.g. --adaptive --held-out {held}",
         )
+    values = _values(args.values)
+    _runs(len(values), args.seeds, args.adaptive, held)
     out = output_folder("--out", args.out or Path.cwd() / f"{spec.stem}.sweep", f"{spec.stem}.sweep")
     return SweepConfig(
-        spec, _values(args.values), args.seeds, args.time_limit, args.adaptive, out, jobs, args.cluster, held
+        spec, values, args.seeds, args.time_limit, args.adaptive, out, jobs, args.cluster, held
     )
+
+
+def cores() -> int:
+    """The cores this process may run on (its affinity: a container's share, not the host's count)."""
+    try:
+        return len(os.sched_getaffinity(0)) or 1
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
+
+
+def _jobs(given: int | None) -> int:
+    """--jobs: from 1 to JOBS_PER_CORE × the cores, and never more than MAX_JOBS (default: one per core)."""
+    n = cores()
+    cap = min(JOBS_PER_CORE * n, MAX_JOBS)
+    if given is None:
+        return min(n, cap)
+    if given < 1:
+        raise UsageError(f"--jobs must be at least 1, not {given}", None, f"e.g. --jobs {n}")
+    if given > cap:
+        why = f"{JOBS_PER_CORE} × the {n} cores here" if cap < MAX_JOBS else "the most a sweep starts here"
+        raise UsageError(
+            f"--jobs {given} is more than {cap} ({why}): that many planners at once only slow each other",
+            None,
+            f"e.g. --jobs {n}, one per core (the default); for more at once, run on a Dask cluster (--cluster)",
+        )
+    return given
+
+
+def _runs(values: int, seeds: int, adaptive: bool, held: int) -> int:
+    """How many runs the sweep makes: values² grid points (and the adaptive series) × seeds, and with
+    --adaptive the held-out comparison's 2 × held; more than MAX_RUNS is a mistake (a sweep of years)."""
+    per_seed = values * values + (1 if adaptive else 0)
+    total = per_seed * seeds + (2 * held if adaptive else 0)
+    if total > MAX_RUNS:
+        grid = f"{values}² grid points" + (" and the adaptive series" if adaptive else "")
+        extra = f" + 2 × {held} held out" if adaptive else ""
+        raise UsageError(
+            f"the sweep would plan {total} runs ({grid} × --seeds {seeds}{extra}): more than {MAX_RUNS}",
+            None,
+            _fewer(per_seed, values, adaptive),
+        )
+    return total
+
+
+def _fewer(per_seed: int, values: int, adaptive: bool) -> str:
+    if per_seed * 2 > MAX_RUNS:
+        return f"give fewer --values: {values}² grid points are {values * values} runs per seed"
+    seeds = min(20, MAX_RUNS // (per_seed * 2 if adaptive else per_seed))
+    return f"give fewer --seeds (or --held-out), e.g. --seeds {seeds}: {per_seed * seeds} runs of the grid"
 
 
 def _values(text: str) -> tuple[float, ...]:

@@ -8,7 +8,7 @@ from concurrent.futures.process import BrokenProcessPool
 
 from leafwise.errors import UsageError
 
-from .worker import WORKER_DIED, error_text
+from .worker import WORKER_DIED, error_text, worker_signals
 
 
 class LocalBackend:
@@ -30,7 +30,7 @@ class LocalBackend:
 
     def _pool_pass(self, runner, queue: deque, suspects: list):
         """Run tasks from `queue` until it is empty or the pool breaks (its runs in flight: `suspects`)."""
-        pool = ProcessPoolExecutor(max_workers=self.jobs)
+        pool = _pool(min(self.jobs, len(queue)))  # no more processes than runs
         running: dict = {}
         try:
             while queue or running:
@@ -51,16 +51,45 @@ class LocalBackend:
                         else:
                             yield task, _row(fut, task)
                     return
+        except BaseException:  # Ctrl-C, SIGTERM, the sweep closed: the runs in flight end with it
+            _terminate(pool)
+            raise
         finally:
             pool.shutdown(wait=False, cancel_futures=True)
 
     def _alone(self, runner, task) -> dict:
-        with ProcessPoolExecutor(max_workers=1) as pool:
+        pool = _pool(1)
+        try:
             fut = pool.submit(runner, task)
             wait([fut])
             if isinstance(fut.exception(), BrokenProcessPool):
                 return task.row(error=WORKER_DIED)
             return _row(fut, task)
+        except BaseException:
+            _terminate(pool)
+            raise
+        finally:
+            pool.shutdown(wait=False, cancel_futures=True)
+
+
+def _pool(workers: int) -> ProcessPoolExecutor:
+    """`workers` processes, each deaf to Ctrl-C and ended by SIGTERM or its parent's death (worker_signals)."""
+    return ProcessPoolExecutor(max_workers=max(1, workers), initializer=worker_signals)
+
+
+def _terminate(pool: ProcessPoolExecutor) -> None:
+    """End the pool's worker processes now, their runs with them (shutdown alone lets each finish its run,
+    up to its time limit, after the sweep has exited)."""
+    terminate = getattr(pool, "terminate_workers", None)  # Python 3.14
+    if terminate is not None:
+        terminate()
+        return
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    for proc in procs:
+        if proc.is_alive():
+            proc.terminate()
+    for proc in procs:
+        proc.join(timeout=2)
 
 
 def _refill(pool, runner, queue: deque, running: dict, jobs: int) -> bool:

@@ -99,11 +99,14 @@ def execute(tasks, runs: RunsFile, backend, runner=run_task, progress=None) -> i
     progress = progress or _Silent()
     progress.start(len(tasks) - len(todo))
     runs.open()
+    results = backend.run(runner, todo)
     try:
-        for _, row in backend.run(runner, todo):
+        for _, row in results:
             runs.append(row)
             progress.update(row)
     finally:
+        if hasattr(results, "close"):  # a generator: closed now, not when the traceback is freed, so that
+            results.close()  # the backend ends the runs in flight
         runs.close()
         progress.close()
     return len(todo)

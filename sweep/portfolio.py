@@ -12,13 +12,14 @@ from __future__ import annotations
 
 import multiprocessing
 import queue as queues
-import signal
 import time
 import uuid
 from dataclasses import dataclass, replace
 
 from leafwise.runtime.processes import child_signals
 from leafwise.runtime.search.observer import Observer
+
+from .worker import worker_signals
 
 COMPILED: dict = {}  # spec path -> CompiledTask: a forked member plans on its parent's, compiled once
 CANCEL_POLL = 0.25  # [s] how often a member running on a cluster asks whether the portfolio has ended
@@ -95,8 +96,7 @@ class _Cancellable(Observer):
 def _local_member(member: Member, results) -> None:
     """A member's process: terminated quietly by its parent (SIGTERM), deaf to the terminal's Ctrl-C, which
     the parent handles for all."""
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    worker_signals()  # also: ended with its parent, even one killed with SIGKILL
     try:
         results.put(plan_member(member))
     except BaseException as err:  # noqa: BLE001 -- a member's failure is reported, never raised here

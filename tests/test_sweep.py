@@ -7,6 +7,10 @@ import csv
 import functools
 import os
 import shutil
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -148,6 +152,10 @@ def test_worker_killed_mid_run_is_retried_once_then_recorded(tmp_path, always):
         (["--held-out", "0"], "--held-out must be at least 1"),
         (["--held-out", "5"], "it needs --adaptive"),
         (["--cluster", "localhost"], "--cluster wants a scheduler address"),
+        (["--jobs", "100000"], "--jobs 100000 is more than"),
+        (["--seeds", "99999999999999999999"], "the sweep would plan 4899999999999999999951 runs"),
+        (["--values", ",".join(f"{(i + 1) / 402:.6f}" for i in range(400))], "400² grid points"),
+        (["--adaptive", "--held-out", "99999999"], "2 × 99999999 held out"),
         (["--seed", "3"], "unknown flag '--seed'"),
     ],
 )
@@ -261,3 +269,52 @@ def test_the_held_out_comparison_says_which_is_faster_only_beyond_the_noise(adap
     )
     text = " ".join(paired_text(rows, ("0.5", "0.5")))
     assert "Seed by seed (40 seeds" in text and verdict in text, text
+
+
+def _children(pid: int) -> set[int]:
+    try:
+        return {int(c) for c in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()}
+    except OSError:
+        return set()
+
+
+def _running(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="reads a process's children in /proc")
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["sigterm", "sigkill"])
+def test_the_workers_end_with_the_sweep_even_one_killed(tmp_path, sig):
+    """SIGTERM: the sweep terminates its worker processes; SIGKILL, which it cannot see: they get SIGTERM
+    from the kernel (PR_SET_PDEATHSIG), rather than plan on for up to their time limit with nobody to read."""
+    spec = SPECS / "box_in_drawer.task"  # plans for several seconds
+    command = [sys.executable, "-m", "leafwise.cli.main", "sweep", str(spec), "--values", "0.5"]
+    command += ["--seeds", "4", "--jobs", "2", "--time-limit", "30", "--out", str(tmp_path / "sw"), "--quiet"]
+    proc = subprocess.Popen(
+        command, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
+    )
+    workers: set[int] = set()
+    try:
+        deadline = time.monotonic() + 30
+        while len(workers) < 2 and time.monotonic() < deadline and proc.poll() is None:
+            time.sleep(0.1)
+            workers = _children(proc.pid)
+        assert len(workers) == 2, "the sweep started no workers"
+        time.sleep(1.0)  # planning
+        proc.send_signal(sig)
+        proc.wait(timeout=20)
+        deadline = time.monotonic() + 10
+        while any(_running(w) for w in workers) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert not [w for w in workers if _running(w)]
+        assert proc.returncode == (143 if sig == signal.SIGTERM else -signal.SIGKILL)
+    finally:
+        for w in workers:  # a worker left behind by a failure above
+            if _running(w):
+                os.kill(w, signal.SIGKILL)
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()

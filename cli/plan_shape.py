@@ -43,6 +43,8 @@ def _check(data: dict) -> None:
     for i, seg in enumerate(_of(data.get("segments"), list, "segments")):
         where = f"segments[{i}]"
         seg = _of(seg, dict, where)
+        if timed and "times" not in seg:
+            raise _Bad(f"{where} has no times: a plan of {FORMAT} is timed, plan the task again")
         k = _rows(seg.get("configurations"), nq, f"{where}.configurations", "joints' nq")
         if timed:
             _rows(seg.get("velocities"), nv, f"{where}.velocities", "joints' nv", k)

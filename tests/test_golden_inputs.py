@@ -126,6 +126,10 @@ AFFORDANCE_KINDS = {
     "collision_pair_disabled_and_checked": append(
         "collisions:\n  disable:\n    - [a, b]\n  check:\n    - [b, a]\n"
     ),
+    "control_character": sub(r"^name: (\w)", "name: \\1\x07"),
+    "integer_of_5000_digits": sub(FIRST_NUMBER, r"\g<1>" + "9" * 5000),
+    "number_as_a_key": append("1: 2\n"),
+    "null_as_a_key": append("~: 2\n"),
     "polygon_of_two_points": sub(r"(polygon:\n(\s+- \[[^\]]*\]\n){2})(\s+- \[[^\]]*\]\n)+", r"\1"),
 }
 
@@ -241,6 +245,8 @@ def _plan_cases() -> dict[str, Case]:
         "not_utf8": '{"format": "\udcff"}',
         "format_of_the_wrong_type": json.dumps({**good, "format": 2}),
         "task_sha_of_another_task": json.dumps({**good, "task_sha256": "0" * 64}),
+            ": 1\n", ": " + "9" * 5000 + "\n"
+        ),
     }
     return {
         f"plan_{kind}__door": Case(("verify", "p.plan.json", "--task", "door.task"), {"p.plan.json": text})

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -74,6 +75,11 @@ def _read(path: Path, span: Span | None) -> str:
 YAML_HINT = "an affordance file is YAML: `key: value` lines, lists as `- item` or [a, b], indented by spaces"
 YAML_TAB_HINT = "YAML indents with spaces only: replace the tab by spaces"
 MAX_DEPTH = 50  # nested mappings and lists; the deepest of specs/affordances is 5
+# an integer beyond what a float holds (1.8e308) is no number of an affordance file; past this many
+# characters it is refused unread (Python refuses int() of 4300 digits)
+MAX_INT_CHARS = 320
+_YAML_BREAKS = ("\r\n", "\r", "\x85", "\u2028", "\u2029")  # besides "\n", as YAML counts lines
+_CONTROL_NAMES = {0: "NUL", 7: "BEL", 8: "BS", 11: "VT", 12: "FF", 27: "ESC", 127: "DEL"}
 
 
 class _Loader(yaml.SafeLoader):
@@ -116,15 +122,35 @@ class _Loader(yaml.SafeLoader):
             self.text,
         )
 
+    def construct_yaml_int(self, node):
+        """PyYAML's integer, refused at its node when no float can hold it."""
+        digits = node.value.lstrip("+-").replace("_", "")
+        value = None if len(digits) > MAX_INT_CHARS else super().construct_yaml_int(node)
+        if value is None or abs(value) > sys.float_info.max:
+            shown = digits if len(digits) <= 12 else f"{digits[:6]}…{digits[-3:]}"
+            raise CompileError(
+                f"integer {shown} ({len(digits)} digits) is too large for a number",
+                self._mark(node.start_mark, node.end_mark),
+                "numbers are at most 1.8e308 (308 digits); lengths are in metres, at most 10 km",
+                self.text,
+            )
+        return value
+
     def _mark(self, start, end) -> Span:
         if end is None or end.line != start.line:
             return Span(self.path, start.line + 1, start.column + 1)
         return Span(self.path, start.line + 1, start.column + 1, end.line + 1, end.column + 1)
 
 
+_Loader.add_constructor("tag:yaml.org,2002:int", _Loader.construct_yaml_int)
+
+
 def _compose(text: str, path: str) -> tuple[object, dict[tuple, Span], dict[tuple, Span]]:
     """The file's data and, for each key path, the span of its value and of its key."""
-    loader = _Loader(text, path)
+    try:
+        loader = _Loader(text, path)
+    except yaml.reader.ReaderError as err:  # a control character: PyYAML checks the text before reading
+        raise _unprintable(err, text, path) from err
     try:
         node = loader.get_single_node()
         data = loader.construct_document(node) if node is not None else None
@@ -148,6 +174,23 @@ def _compose(text: str, path: str) -> tuple[object, dict[tuple, Span], dict[tupl
     return data, spans, key_spans
 
 
+def _unprintable(err: yaml.reader.ReaderError, text: str, path: str) -> CompileError:
+    """The located error of a character YAML refuses (a NUL, a BEL, an escape), at its line and column."""
+    before = text[: err.position]
+    for brk in _YAML_BREAKS:
+        before = before.replace(brk, "\n")
+    line = before.count("\n") + 1
+    column = len(before) - (before.rfind("\n") + 1) + 1
+    code = err.character
+    name = f" ({_CONTROL_NAMES[code]})" if code in _CONTROL_NAMES else ""
+    return CompileError(
+        f"invalid YAML: control character U+{code:04X}{name} in the text",
+        Span(path, line, column, line, column + 1),
+        "YAML allows no control character but tabs and line breaks: delete it (most editors do not show it)",
+        text,
+    )
+
+
 def _mark_span(err: yaml.MarkedYAMLError, text: str, path: str) -> Span:
     """Where a YAML error is; one past the end of the last line when it is at the end of the file."""
     mark = err.problem_mark or err.context_mark
@@ -163,6 +206,8 @@ def _walk(node: yaml.Node, key: tuple, path: str, spans: dict, key_spans: dict) 
     spans[key] = _span(node, path)
     if isinstance(node, yaml.MappingNode):
         for key_node, value_node in node.value:
+            if key_node.tag != _STR_TAG:
+                raise _not_a_word(key_node, path)
             child = key + (key_node.value,)
             if child in key_spans:
                 first = key_spans[child]
@@ -176,6 +221,24 @@ def _walk(node: yaml.Node, key: tuple, path: str, spans: dict, key_spans: dict) 
     elif isinstance(node, yaml.SequenceNode):
         for index, item in enumerate(node.value):
             _walk(item, key + (index,), path, spans, key_spans)
+
+
+_STR_TAG = "tag:yaml.org,2002:str"
+
+
+def _not_a_word(key_node: yaml.Node, path: str) -> CompileError:
+    """A key YAML reads as something else than text: `~` (null), `1`, `true`, a list or a mapping."""
+    written = key_node.value if isinstance(key_node, yaml.ScalarNode) else None
+    what = {"null": "null", "int": "a number", "float": "a number", "bool": "a boolean"}.get(
+        key_node.tag.rsplit(":", 1)[-1], "not a word"
+    )
+    shown = f"key '{written}'" if written is not None else "a key"
+    return CompileError(
+        f"{shown} is {what}, not a key name",
+        _span(key_node, path),
+        "keys are words: kind, name, urdf, grippers, handles, contacts ... (`~`, numbers, true and false are "
+        "values)",
+    )
 
 
 def _span(node: yaml.Node, path: str) -> Span:

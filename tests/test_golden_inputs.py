@@ -245,8 +245,10 @@ def _plan_cases() -> dict[str, Case]:
         "not_utf8": '{"format": "\udcff"}',
         "format_of_the_wrong_type": json.dumps({**good, "format": 2}),
         "task_sha_of_another_task": json.dumps({**good, "task_sha256": "0" * 64}),
+        "integer_of_5000_digits": json.dumps({**good, "seed": 1}, indent=1).replace(
             ": 1\n", ": " + "9" * 5000 + "\n"
         ),
+        "integer_beyond_a_float": json.dumps({**good, "start": [0, 1]}).replace("1]", "9" * 400 + "]"),
     }
     return {
         f"plan_{kind}__door": Case(("verify", "p.plan.json", "--task", "door.task"), {"p.plan.json": text})

@@ -5,8 +5,10 @@ the spans and source text that messages quote."""
 from __future__ import annotations
 
 import difflib
+import errno
 import os
 import stat
+from pathlib import Path
 
 from leafwise.errors import CompileError, LeafwiseError, ModelFileError, Span
 
@@ -21,6 +23,8 @@ __all__ = [
     "names_hint",
     "part_span",
     "read_limited",
+    "resolved",
+    "symlink_loop",
     "written",
 ]
 
@@ -32,8 +36,14 @@ MAX_FILE_BYTES = 256_000
 def read_limited(path: str | os.PathLike, what: str, span: Span | None = None) -> str:
     """The UTF-8 text of the regular file `path` (a `what`: "task file", "affordance file"), at most
     MAX_FILE_BYTES: a device, a pipe or a larger file is a CompileError at `span`, checked before reading.
-    OSError (FileNotFoundError, IsADirectoryError, ...) and UnicodeDecodeError pass to the caller."""
-    info = os.stat(path)
+    A symbolic link loop is a CompileError at `span`; other OSErrors (FileNotFoundError,
+    IsADirectoryError, ...) and UnicodeDecodeError pass to the caller."""
+    try:
+        info = os.stat(path)
+    except OSError as err:
+        if err.errno == errno.ELOOP:
+            raise symlink_loop(path, what, span) from err
+        raise
     if stat.S_ISDIR(info.st_mode):
         raise IsADirectoryError(21, "Is a directory", str(path))
     if not stat.S_ISREG(info.st_mode):
@@ -49,6 +59,27 @@ def read_limited(path: str | os.PathLike, what: str, span: Span | None = None) -
     if len(text) > MAX_FILE_BYTES:
         raise CompileError(_too_large(path, what, None), span, _LIMIT_HINT)
     return text
+
+
+def symlink_loop(path: str | os.PathLike, what: str, span: Span | None) -> CompileError:
+    """The error of a path that is a symbolic link leading, through links, back to itself."""
+    return CompileError(
+        f"'{os.fspath(path)}' is a symbolic link loop",
+        span,
+        f"the link points back at itself (through other links): make it point at the {what}",
+    )
+
+
+def resolved(path: Path, what: str, span: Span | None) -> Path:
+    """`path` made absolute, its symbolic links followed; a loop of links is a CompileError at `span`."""
+    try:
+        return Path(path).resolve()
+    except RuntimeError as err:  # pathlib's "Symlink loop from ..." (Python 3.11; 3.13 raises OSError)
+        raise symlink_loop(path, what, span) from err
+    except OSError as err:
+        if err.errno == errno.ELOOP:
+            raise symlink_loop(path, what, span) from err
+        raise
 
 
 _LIMIT_HINT = f"the limit is {MAX_FILE_BYTES // 1000} kB; is this the file you meant?"

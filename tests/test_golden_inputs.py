@@ -169,10 +169,11 @@ TASK_BASES = ("ur5_pick_place", "door", "pr2_door", "box_in_drawer", "humanoid_d
 @dataclass(frozen=True)
 class Case:
     """A command line run in a folder holding copies of specs/, `files` (relative path -> text) written
-    over them."""
+    over them, then `links` (relative path -> target) made symbolic links."""
 
     argv: tuple[str, ...]
     files: dict[str, str] = field(default_factory=dict)
+    links: dict[str, str] = field(default_factory=dict)
 
 
 def _mutated(kind: str, mutate, relative: str) -> str | None:
@@ -256,7 +257,26 @@ def _plan_cases() -> dict[str, Case]:
     }
 
 
-CASES = {**_file_cases(), **_flag_cases(), **_plan_cases()}
+def _link_cases() -> dict[str, Case]:
+    """Files that are symbolic links leading back to themselves: an import, a URDF, an SRDF."""
+    task = (SPECS / "ur5_pick_place.task").read_text(encoding="utf-8")
+    box = (SPECS / "affordances/box.yaml").read_text(encoding="utf-8")
+    srdf = box.replace("root_joint: freeflyer", "root_joint: freeflyer\nsrdf: ../models/loop.srdf")
+    files = {
+        "import": {"ur5_pick_place.task": task.replace("affordances/table.yaml", "affordances/loop.yaml")},
+        "urdf": {"affordances/box.yaml": re.sub(r"^urdf: .*$", "urdf: ../models/loop.urdf", box, flags=re.M)},
+        "srdf": {"affordances/box.yaml": srdf},
+    }
+    links = {"import": "affordances/loop.yaml", "urdf": "models/loop.urdf", "srdf": "models/loop.srdf"}
+    return {
+        f"link_{what}_that_is_a_symlink_loop__ur5_pick_place": Case(
+            ("check", "ur5_pick_place.task"), files[what], {links[what]: Path(links[what]).name}
+        )
+        for what in files
+    }
+
+
+CASES = {**_file_cases(), **_flag_cases(), **_plan_cases(), **_link_cases()}
 
 
 def files(root: Path) -> dict[Path, bytes]:
@@ -278,6 +298,8 @@ def test_bad_input_exits_2_with_its_golden_message_and_writes_nothing(tmp_path, 
     shutil.copytree(SPECS, folder)
     for relative, text in case.files.items():
         (folder / relative).write_bytes(text.encode("utf-8", "surrogateescape"))
+    for relative, target in case.links.items():
+        (folder / relative).symlink_to(target)
     monkeypatch.chdir(folder)
     before = files(folder)
     out, err = io.StringIO(), io.StringIO()

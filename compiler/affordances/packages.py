@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import errno
 import importlib.metadata
 from pathlib import Path
 
 from ..errors import names_hint
 
 PACKAGE_SCHEME = "package://"
+_LOOP_HINT = "the link points back at itself (through other links): make it point at the model file"
 
 
 class UnresolvedPath(FileNotFoundError):
@@ -38,7 +40,13 @@ def resolve_path(text: str, base_dir: Path) -> Path:
         return _resolve_package(text) if text.startswith(PACKAGE_SCHEME) else _resolve_file(text, base_dir)
     except UnresolvedPath:
         raise
-    except OSError as err:  # a name longer than the file system allows: is_file passes ENAMETOOLONG on
+    except RuntimeError as err:  # pathlib's "Symlink loop from ..." (Python 3.11; 3.13 raises OSError)
+        raise UnresolvedPath(f"the path '{text}' is a symbolic link loop", _LOOP_HINT) from err
+    except OSError as err:
+        if err.errno == errno.ELOOP:
+            raise UnresolvedPath(
+                f"the path '{text}' is a symbolic link loop", _LOOP_HINT
+            ) from err  # a name longer than the file system allows: is_file passes ENAMETOOLONG on
         raise UnresolvedPath(
             f"the path '{text}' cannot name a file: {err.strerror.lower()}", "check the path"
         ) from err

@@ -9,7 +9,7 @@ from pathlib import Path
 from leafwise.runtime.model.scene import FrameSpec, ModelSpec
 
 from ..affordances.loader import LoadedAffordance, load_affordance
-from ..errors import CompileError
+from ..errors import CompileError, resolved
 from ..parse import syntax as st
 
 KIND_ORDER = {"robot": 0, "object": 1, "environment": 2}
@@ -23,7 +23,7 @@ def load_imports(imports: tuple[st.Import, ...], task_path: str) -> dict[str, Lo
     files: dict[tuple, st.Import] = {}
     read: dict[Path, LoadedAffordance] = {}  # a file imported under several names is read once
     for imp in imports:
-        path = (base / imp.path).resolve()
+        path = resolved(base / imp.path, "affordance file", imp.span)
         key = (path, imp.alias.text if imp.alias else None)
         if key in files:
             first = files[key]

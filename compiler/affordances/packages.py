@@ -42,11 +42,9 @@ def resolve_path(text: str, base_dir: Path) -> Path:
         raise
     except RuntimeError as err:  # pathlib's "Symlink loop from ..." (Python 3.11; 3.13 raises OSError)
         raise UnresolvedPath(f"the path '{text}' is a symbolic link loop", _LOOP_HINT) from err
-    except OSError as err:
+    except OSError as err:  # a name longer than the file system allows: is_file passes ENAMETOOLONG on
         if err.errno == errno.ELOOP:
-            raise UnresolvedPath(
-                f"the path '{text}' is a symbolic link loop", _LOOP_HINT
-            ) from err  # a name longer than the file system allows: is_file passes ENAMETOOLONG on
+            raise UnresolvedPath(f"the path '{text}' is a symbolic link loop", _LOOP_HINT) from err
         raise UnresolvedPath(
             f"the path '{text}' cannot name a file: {err.strerror.lower()}", "check the path"
         ) from err

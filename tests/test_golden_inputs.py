@@ -91,6 +91,9 @@ TASK_KINDS = {
     "unterminated_string": sub(r'\.yaml"\s*$', ".yaml"),
     "nul_in_an_import_path": sub(r'\.yaml"', '.ya\x00ml"'),
     "block_of_1001_statements": after("scene {\n", "    ur5 free\n" * 1001),
+    "imports_of_40_models": sub(
+        r'"affordances/box\.yaml"', ", ".join(f'"affordances/box.yaml" as box{i}' for i in range(40))
+    ),
 }
 
 FIRST_NUMBER = r"^([^#\n]*?\[\s*)(-?\d+(?:\.\d+)?)(?=[,\]])"  # the first in a list, outside comments

@@ -10,6 +10,7 @@ from leafwise.runtime.model.scene import FrameSpec, ModelSpec
 
 from ..affordances.loader import LoadedAffordance, load_affordance
 from ..errors import CompileError, resolved
+from ..language import MAX_MODELS
 from ..parse import syntax as st
 
 KIND_ORDER = {"robot": 0, "object": 1, "environment": 2}
@@ -37,6 +38,13 @@ def load_imports(imports: tuple[st.Import, ...], task_path: str) -> dict[str, Lo
                 ),
             )
         files[key] = imp
+        if len(files) > MAX_MODELS:
+            raise CompileError(
+                f"a task imports at most {MAX_MODELS} models: this is model {len(files)}",
+                imp.span,
+                "the composite model's memory grows faster than the number of models; "
+                "split the task, or merge fixed objects into one URDF",
+            )
         if path not in read:
             read[path] = load_affordance(base / imp.path, imp.span)
         item = read[path]

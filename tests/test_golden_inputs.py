@@ -51,6 +51,16 @@ def _shifted_polygon(text: str) -> str:
     return text[: found.start(1)] + points + text[found.end(1) :]
 
 
+def _srdf_of_the_urdf(text: str) -> str:
+    """`srdf:` naming the file's URDF (added, or written over the file's own)."""
+    urdf = re.search(r"^urdf: (.*)$", text, re.M)
+    if urdf is None:
+        return text
+    if re.search(r"^srdf: ", text, re.M):
+        return re.sub(r"^srdf: .*$", f"srdf: {urdf.group(1)}", text, count=1, flags=re.M)
+    return text[: urdf.end()] + f"\nsrdf: {urdf.group(1)}" + text[urdf.end() :]
+
+
 def append(more: str):
     return lambda text: text + more
 
@@ -133,6 +143,7 @@ AFFORDANCE_KINDS = {
     "integer_of_5000_digits": sub(FIRST_NUMBER, r"\g<1>" + "9" * 5000),
     "number_as_a_key": append("1: 2\n"),
     "null_as_a_key": append("~: 2\n"),
+    "srdf_that_is_a_urdf": _srdf_of_the_urdf,
     "polygon_of_two_points": sub(r"(polygon:\n(\s+- \[[^\]]*\]\n){2})(\s+- \[[^\]]*\]\n)+", r"\1"),
 }
 
@@ -151,6 +162,13 @@ URDF_KINDS = {
     ),
     "nan_in_a_joint_origin": sub(r'(<joint [^>]*>.*?<origin xyz=")[^ "]+', r"\1nan", re.S),
     "unknown_joint_type": sub(r'type="(revolute|prismatic)"', 'type="spinning"'),
+    "limits_the_wrong_way_round": sub(r'lower="([^"]*)" upper="([^"]*)"', r'lower="\2" upper="\1"'),
+    "negative_velocity_limit": sub(r'velocity="', 'velocity="-'),
+    "zero_joint_axis": sub(r'<axis xyz="[^"]*"', '<axis xyz="0 0 0"'),
+    "negative_box_size": sub(r'(<collision>.*?<box size=")', r"\1-", re.S),
+    "zero_sphere_radius": sub(
+        r"(<collision>.*?<geometry>).*?(</geometry>)", r'\1<sphere radius="0"/>\2', re.S
+    ),
 }
 
 # the spec each affordance file and URDF is tried with

@@ -13,6 +13,7 @@ from ..errors import CompileError, Span, names_hint, not_utf8, read_limited
 from .models import AFFORDANCE_ADAPTER, Environment, Object, Robot
 from .packages import UnresolvedPath, resolve_path
 from .srdf import read_srdf_tags
+from .urdf_checks import check_urdf
 from .validation import ENTRIES, closest_span, readable_error
 
 
@@ -42,7 +43,14 @@ def load_affordance(path: Path, span: Span | None = None) -> LoadedAffordance:
     except ValidationError as err:
         raise readable_error(err.errors()[0], data, spans, key_spans, str(path)) from err
     urdf = _resolve(affordance.urdf, path, spans, "urdf")
+    check_urdf(urdf)
     srdf = _resolve(affordance.srdf, path, spans, "srdf") if affordance.srdf is not None else None
+    if srdf is not None and srdf.suffix.lower() != ".srdf":  # pinocchio refuses it, blamed on no statement
+        raise CompileError(
+            f"'{affordance.srdf}' is not an SRDF file: its name does not end in .srdf",
+            closest_span(spans, ("srdf",), str(path)),
+            "srdf: names the model's semantic description (<name>.srdf), not its URDF (that is urdf:)",
+        )
     if srdf is not None:
         affordance = _merge_srdf(affordance, srdf, spans)
     return LoadedAffordance(affordance, path.resolve(), urdf, srdf, spans, key_spans)

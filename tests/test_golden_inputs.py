@@ -101,6 +101,9 @@ TASK_KINDS = {
     "unterminated_string": sub(r'\.yaml"\s*$', ".yaml"),
     "nul_in_an_import_path": sub(r'\.yaml"', '.ya\x00ml"'),
     "block_of_1001_statements": after("scene {\n", "    ur5 free\n" * 1001),
+    "unknown_escape_in_an_import": sub(r'"affordances/', r'"affordances/\\n'),
+    "backslash_in_an_import_path": sub(r'"affordances/', r'"affordances\\\\'),
+    "url_import": sub(r'"affordances/(\w+)\.yaml"', r'"https://example.com/\1.yaml"'),
     "imports_of_40_models": sub(
         r'"affordances/box\.yaml"', ", ".join(f'"affordances/box.yaml" as box{i}' for i in range(40))
     ),

@@ -61,9 +61,12 @@ def _read(path: Path, span: Span | None) -> str:
         return read_limited(path, "affordance file", span)
     except FileNotFoundError as err:
         folder = path.parent
-        if folder.is_dir():
+        if "\\" in str(path):  # a Windows path: a backslash is part of a file's name here
+            hint = f"paths are written with /, on Windows too: {str(path).replace(chr(92), '/')}"
+        elif folder.is_dir():
             names = sorted(p.name for p in folder.iterdir() if p.suffix in (".yaml", ".yml"))
             hint = names_hint("affordance file", path.name, names) + f" (in {folder})"
+            hint = hint if names else f"folder {folder} holds no .yaml file"
         else:
             hint = f"folder {folder} does not exist"
         raise CompileError(f"affordance file '{path}' not found", span, hint) from err

@@ -193,7 +193,7 @@ class _ToSyntax(Values):
         return st.Probability(str(kind), None, self._probability(value), self._span(meta))
 
     def edge_probability(self, meta, children) -> st.Probability:
-        edge = _unquote(children[0])
+        edge = self._string(children[0])
         if not edge.strip():
             raise self._error(
                 "empty edge name", self._span(children[0]), 'quote an edge\'s name: "<name>" 0.3'
@@ -266,16 +266,23 @@ class _ToSyntax(Values):
     def imports(self, meta, children) -> list[st.Import]:
         aliases = {id(token): alias for token, alias in children}
         children = [token for token, _ in children]
+        paths = {id(token): self._string(token) for token in children}
         for token in children:
-            if not _unquote(token).strip():
+            if not paths[id(token)].strip():
                 raise self._error(
                     "empty import path", self._span(token), 'write e.g. import "affordances/ur5.yaml"'
                 )
-            if "\x00" in _unquote(token):  # no file has one: the OS refuses the path outright
+            if "\x00" in paths[id(token)]:  # no file has one: the OS refuses the path outright
                 raise self._error(
                     "an import path cannot hold a NUL character", self._span(token), "retype the path"
                 )
-        return [st.Import(_unquote(token), self._span(token), aliases[id(token)]) for token in children]
+            if _URL.match(paths[id(token)]):
+                raise self._error(
+                    f"an import path names a file, not a URL: {paths[id(token)]}",
+                    self._span(token),
+                    "download the affordance file and import its path, relative to the task's folder",
+                )
+        return [st.Import(paths[id(token)], self._span(token), aliases[id(token)]) for token in children]
 
     def __default__(self, data, children, meta):
         """A block (its rule is named by its keyword, one of `BLOCKS`): keyword, statements and span."""
@@ -324,5 +331,4 @@ class _ToSyntax(Values):
             seen[key] = item.span
 
 
-def _unquote(token: Token) -> str:
-    return re.sub(r"\\(.)", r"\1", str(token)[1:-1])
+_URL = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*://")  # http://, https://, file://, package://

@@ -4,6 +4,7 @@ the part of the parse tree → syntax tree transformer that every statement shar
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 import lark
@@ -17,6 +18,7 @@ from . import syntax as st
 
 _FINITE_HINT = "a number is finite: at most about 1.8e308 once its unit is applied"
 QUATERNION_MIN_NORM = 1e-9  # a quaternion is normalised; one shorter than this is written by mistake
+_ESCAPE = re.compile(r"\\(.)")  # in a STRING: a backslash and the character it escapes
 BARE_TURN = 2 * math.pi  # [rad] a bare angle beyond a full turn is most likely degrees written without `deg`
 
 
@@ -52,6 +54,21 @@ class Values(lark.Transformer):
 
     def _error(self, message: str, span: Span, hint: str | None = None) -> CompileError:
         return CompileError(message, span, hint, source=self.text)
+
+    def _string(self, token: Token) -> str:
+        """The text of a quoted STRING token: its only escapes are `\\"` and `\\\\` (a backslash before
+        another character is an error at it, not dropped: `\\n` read as `n` loses what was meant)."""
+        body = str(token)[1:-1]
+        for found in _ESCAPE.finditer(body):
+            if found.group(1) not in '"\\':
+                span = self._span(token)
+                column = span.column + 1 + found.start()
+                raise self._error(
+                    f"unknown escape '\\{found.group(1)}' in a string",
+                    Span(span.path, span.line, column, span.line, column + 2),
+                    'a string knows two escapes, \\" and \\\\; paths are written with /, on Windows too',
+                )
+        return _ESCAPE.sub(r"\1", body)
 
     def _name(self, token: Token, wildcard: bool = False) -> st.Name:
         span = self._span(token)

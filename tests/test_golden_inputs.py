@@ -147,6 +147,10 @@ AFFORDANCE_KINDS = {
     "number_as_a_key": append("1: 2\n"),
     "null_as_a_key": append("~: 2\n"),
     "srdf_that_is_a_urdf": _srdf_of_the_urdf,
+    "boolean_for_a_number": sub(r"clearance: [\d.]+", "clearance: true"),
+    "urdf_given_a_number": sub(r"^urdf: .*$", "urdf: 5"),
+    "list_given_null": sub(r"^(grippers|handles|contacts):.*\n(?:[ -].*\n)*", r"\1:\n"),
+    "link_list_given_a_string": sub(r"contact_links: \[([^\],]*)\]", r"contact_links: \1"),
     "polygon_of_two_points": sub(r"(polygon:\n(\s+- \[[^\]]*\]\n){2})(\s+- \[[^\]]*\]\n)+", r"\1"),
 }
 

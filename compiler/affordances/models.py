@@ -10,6 +10,7 @@ import numpy as np
 from pydantic import (
     AfterValidator,
     BaseModel,
+    BeforeValidator,
     ConfigDict,
     Field,
     TypeAdapter,
@@ -42,9 +43,17 @@ def _unit_direction(vector: tuple[float, float, float]) -> tuple[float, float, f
     return tuple(c / norm for c in vector)
 
 
-Finite = Annotated[float, Field(allow_inf_nan=False)]  # `.nan`, `.inf`, `1e400`: an error, not a value
+def _not_a_boolean(value):
+    """YAML's `true` and `false` are no numbers (pydantic would read `clearance: true` as 1 m)."""
+    if isinstance(value, bool):
+        raise PydanticCustomError("bool_number", "should be a number, got {given}", {"given": value})
+    return value
+
+
+NotBool = BeforeValidator(_not_a_boolean)
+Finite = Annotated[float, Field(allow_inf_nan=False), NotBool]  # `.nan`, `.inf`, `1e400`: an error
 # [m] a coordinate: finite and within MAX_LENGTH (1e308 m overflows the geometry's squares)
-Length = Annotated[float, Field(allow_inf_nan=False, ge=-MAX_LENGTH, le=MAX_LENGTH)]
+Length = Annotated[float, Field(allow_inf_nan=False, ge=-MAX_LENGTH, le=MAX_LENGTH), NotBool]
 Pose = Annotated[
     tuple[Length, Length, Length, Finite, Finite, Finite, Finite],
     AfterValidator(_normalised_pose),
@@ -68,6 +77,7 @@ Clearance = Annotated[
     Field(
         ge=0.0, le=MAX_LENGTH, allow_inf_nan=False, description="[m] distance kept at pregrasp or preplace"
     ),
+    NotBool,
 ]
 
 _FROZEN = ConfigDict(extra="forbid", frozen=True)

@@ -21,6 +21,17 @@ FIELD_HINTS = {
     "name": "names use letters, digits, '_' and '-', and start with a letter or '_'",
     "clearance": "a clearance is a distance [m] from 0 to 10000: how far the gripper stays at pregrasp",
     "offset": "an offset is a distance [m]: how far before the handle the gripper holds it",
+    "urdf": "urdf: is the path of the model's URDF, relative to this file, or package://<package>/<path>",
+    "srdf": "srdf: is the path of an .srdf file, relative to this file, or package://<package>/<path>",
+    "frame": "frame: names a link or frame of the URDF",
+    "link": "link: names a link of the URDF",
+    "grippers": "grippers is a list of entries, each `- name: ...` with its frame: (or [] for none)",
+    "handles": "handles is a list of entries, each `- name: ...` with its frame: (or [] for none)",
+    "contacts": "contacts is a list of entries, each `- name: ...` with its link: and polygon: (or [])",
+    "constraints": "constraints is a list of entries, each `- name: ...` with its type: and rows: (or [])",
+    "contact_links": "contact_links is a list of link names, even of one: [tool0]",
+    "rows": "rows is a list of one or more of x, y, z, rx, ry, rz, e.g. [z, rx, ry]",
+    "relative_to": "relative_to: names a frame of the robot, or world",
 }
 
 FINITE_HINT = "write a finite number: .nan, .inf and numbers beyond 1.8e308 have no meaning here"
@@ -116,6 +127,7 @@ def _phrase(error: dict) -> str:
     phrases = {
         "float_parsing": "should be a number",
         "float_type": "should be a number",
+        "bool_number": "should be a number",
         "bool_parsing": "should be true or false",
         "bool_type": "should be true or false",
         "string_type": "should be a string",
@@ -130,6 +142,9 @@ def _phrase(error: dict) -> str:
         if error.get("ctx", {}).get("le") == MAX_LENGTH
         else f"should be <= {error.get('ctx', {}).get('le')}",
     }
+    if error["type"] == "too_short":
+        least = error.get("ctx", {}).get("min_length")
+        return f"should list at least {least} item{'s' if least != 1 else ''}, got {shown}"
     if error["type"] in phrases:
         return f"{phrases[error['type']]}, got {shown}"
     message = error["msg"].removeprefix("Value error, ")

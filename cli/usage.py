@@ -3,6 +3,7 @@ flag and of an output path (made before anything is compiled or planned, so a mi
 
 from __future__ import annotations
 
+import errno
 import math
 import os
 import tempfile
@@ -32,6 +33,16 @@ def input_file(text: str, what: str, hint: str, empty_ok: bool = False) -> Path:
     try:
         if not path.exists() and not path.is_symlink():
             raise UsageError(f"no such file: {text}", None, hint)
+        if path.is_symlink() and not path.exists():  # a link to nothing, or to itself round a loop
+            loop = False
+            try:
+                os.stat(path)
+            except OSError as err:
+                loop = err.errno == errno.ELOOP
+            problem = "a symbolic link loop" if loop else "a symbolic link to a missing file"
+            raise UsageError(
+                f"{text}: {problem}, not {what}", None, "make the link point at the file, or give it"
+            )
         if path.is_dir():
             problem = "a directory"
         elif not path.is_file():

@@ -36,6 +36,8 @@ def place(tmp_path, monkeypatch) -> Path:
     (tmp_path / "r.rrd").mkdir()
     (tmp_path / "f").write_text("x", encoding="utf-8")
     (tmp_path / "empty.json").touch()
+    (tmp_path / "loop.task").symlink_to("loop.task")
+    (tmp_path / "dangling.task").symlink_to("nothere.task")
     shutil.copy(DOOR, tmp_path / "door.task")
     for name in ("affordances/ur5.yaml", "affordances/door.yaml", "models/door.urdf"):  # what door.task reads
         (tmp_path / name).parent.mkdir(exist_ok=True)
@@ -86,6 +88,9 @@ TIMED_PLANS = {  # name -> what breaks the plan timed_plan makes
 
 # (id, command line in `place`, what the message says); DOOR is the spec unless the line names door.task
 CASES = [
+    # inputs that are links to nothing
+    ("spec_is_a_symlink_loop", ["check", "loop.task"], "loop.task: a symbolic link loop, not a .task file"),
+    ("spec_is_a_dangling_symlink", ["dangling.task"], "dangling.task: a symbolic link to a missing file"),
     # output paths
     ("out_is_a_directory", [DOOR, "--out", "d"], "--out d is a directory, not a file"),
     ("out_parent_is_a_file", [DOOR, "--out", "f/p.json"], "f is a file, not a folder"),

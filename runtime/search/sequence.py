@@ -654,29 +654,35 @@ class SequencedPlanner:
         """Whether a try of `transition` from q works: its waypoints projected from q's leaf in turn, the
         robot started at random (GRASP_TRIES tries, drawn by `rng`, default the planner's), each
         collision-free but for the models `ignore` names (objects that will have moved away). `seen`
-        counts, per model, the tries that collided with it."""
+        counts, per model, the tries that collided with it at one of their waypoints: a try that collides
+        goes on projecting the waypoints after (the pregrasp may graze one object and the grasp stand in
+        another: both are in the way)."""
         owner = self.problem.scene.geometry_owner
         rng = rng or self.rng
         for _ in range(GRASP_TRIES):
-            q_prev = q
+            q_prev, hit, blocked = q, set(), False
             robot = self.start(q, sample_configuration(self.model, rng), transition)
             for k, edge in enumerate(transition.edges):
                 cs = self.steer.constraint_set(edge.target_constraints)
                 q_next = cs.project(robot if k == 0 else q_prev, cs.rhs_from(q_prev))
                 if q_next is None:
+                    blocked = True
                     break
                 if not ignore and seen is None:
                     if not self.checker.free(q_next, edge.allowed_contacts):
+                        blocked = True
                         break
                 else:
                     pairs = self.checker.colliding_pairs(q_next, edge.allowed_contacts)
-                    if seen is not None:
-                        for name in {owner[g] for pair in pairs for g in pair}:
-                            seen[name] = seen.get(name, 0) + 1
+                    hit.update(owner[g] for pair in pairs for g in pair)
                     if any(owner[a] not in ignore and owner[b] not in ignore for a, b in pairs):
-                        break
+                        blocked = True
+                        if seen is None:
+                            break
                 q_prev = q_next
-            else:
+            for name in hit if seen is not None else ():
+                seen[name] = seen.get(name, 0) + 1
+            if not blocked:
                 return True
         return False
 

@@ -193,3 +193,18 @@ def test_cartons_in_front_go_aside_front_to_back_and_back_the_other_way():
         ("carton1", "goal"),
     ]
     assert grasp_changes(result.segments)[0] == 5  # the fewest: 2N - 1
+
+
+def test_a_goal_region_is_reached_at_a_pose_the_hand_that_picks_the_object_reaches():
+    """baxter_occupied_tray (a tester's task), seed 4: box_a goes out of the tray to anywhere on the table.
+    Its move's search was rooted at one pose of the table, which it reached with the right hand, the left hand
+    taking it from the tray: box_a was set down on the way for the right hand (3 grasps, which the optimiser
+    kept). Its move now goes to a pose of the region the left hand also grasps it at: 2 grasps, found by the
+    sequence itself."""
+    compiled = leafwise.compile_task(
+        str(ROOT / "bench" / "problems" / "baxter_occupied_tray.task"), visuals=False
+    )
+    result = _plan(compiled, seed=4)
+    moves = [(m["object"], m["to"]) for m in result.stats["sequence"] if m["solved"]]
+    assert moves == [("box_a", "goal"), ("box_b", "goal")]
+    assert result.stats["optimize"]["grasps_before"] == 2 == grasp_changes(result.segments)[0]

@@ -392,7 +392,7 @@ class SequencedPlanner:
                 if not further:
                     return self.buffer_moves(q, state, ahead[0], remaining, held, first) + ready
                 first, ahead = ahead[0], further
-            return ready
+            return self._region_goals(q, state, ready[0], remaining) + ready
         resting = [p for p in remaining if p is not held]
         in_the_way = [b for o in remaining for b in self._goal_blockers(q, o, held)]
         blocking = [p for p in resting if p in in_the_way]
@@ -403,6 +403,50 @@ class SequencedPlanner:
                 if holds:
                     return holds
         return [m for placed in blocking[:2] for m in self.buffer_moves(q, state, placed, remaining, held)]
+
+    def _region_goals(self, q: np.ndarray, state: State, move: Move, remaining: list[Placed]) -> list[Move]:
+        """For a goal move to a region, with two grippers or more and nothing held: moves to up to BUFFER_TRIES
+        poses of the region that a gripper which grasps the object where it stands grasps there too (drawn as
+        buffer poses are: clear of the other objects where they stand and where they go, CLEARANCE clear
+        first, then the nearest), tried before the region itself. A move's goal tree is rooted at one pose drawn in the
+        region, which only another hand may reach: its search then set the object down on the way for that
+        hand (Baxter's box out of a tray onto the table: 3 grasps), or failed round after round."""
+        placed = move.placed
+        if placed.region is None or move.pose is not None or len(self.grippers) < 2 or state.grasps:
+            return []
+        rests = {c: f for c, f in _rests(state).items() if c != placed.contact}
+        there = self._state_for(state.grasps, rests | {placed.contact: placed.surface})
+        hands = self._hands(q, state, placed) if there is not None else frozenset()
+        if not hands:
+            return []
+        grasps = [
+            t
+            for t in self._graph(placed, None, there).transitions[there.name]
+            if t.kind == "grasp" and {g.gripper for g in t.target.grasps if g not in there.grasps} & hands
+        ]
+        standing = [o for o in self.placed if o is not placed]
+        going = [o for o in remaining if o is not placed and o.pose is not None]
+        here, scored = q[placed.at][:3], []
+        for k in range(BUFFER_DRAWS):
+            test = q.copy()
+            placed.region.draw(self.model, test, self._region_rng)
+            if not self.checker.free(test, there.allowed_contacts):
+                continue
+            ahead = test.copy()
+            for o in going:
+                ahead[o.at] = o.pose
+            clearance = min(self._clearance(test, placed, standing), self._clearance(ahead, placed, going))
+            if clearance > 0.0:
+                distance = float(np.linalg.norm(test[placed.at][:3] - here))
+                scored.append((clearance < CLEARANCE, distance, k, test))
+        scored.sort(key=lambda s: s[:3])
+        out = []
+        for *_, test in scored[:BUFFER_CHECKS]:
+            if any(self._feasible(test, t) for t in grasps):
+                out.append(Move(placed, "goal", test[placed.at].copy()))
+                if len(out) == BUFFER_TRIES:
+                    break
+        return out
 
     def _waiting(self, remaining: list[Placed]) -> set[Placed]:
         """The objects put aside for another that may not go back yet: one of those they wait for is yet to

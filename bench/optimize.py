@@ -54,6 +54,8 @@ MINIMUM = {name: (1, 1) for name in (*ONE_OBJECT, "baxter_1_boxes", "pr2_kitchen
     "ur3_spheres_hpp": (3, 3),
     "baxter_3_boxes": (3, 3),
     "ur5_tower": (2, 2),
+    "baxter_occupied_tray": (2, 2),  # box_a out of the tray, box_b into it
+    "baxter_occupied_tray_yaw_any": (2, 2),
 }
 
 

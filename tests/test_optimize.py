@@ -1,6 +1,7 @@
-"""The solution's discrete shortening (runtime/search/optimize.py): a needless regrasp removed, a sequence of
-transitions re-planned (resequence.py), the plan still verified, the same seed giving the same plan, the cap
-overshot by one step at most, and `--optimize 0` leaving the solution alone."""
+"""The solution's discrete shortening (runtime/search/optimize.py): a move the goal does not need dropped
+(needless.py), a needless regrasp removed, a sequence of transitions re-planned (resequence.py), the plan
+still verified, the same seed giving the same plan, the cap overshot by one step at most, and `--optimize 0`
+leaving the solution alone."""
 
 from __future__ import annotations
 
@@ -20,8 +21,10 @@ from leafwise.runtime.search.leaf_connect import leaf_connect
 from leafwise.runtime.search.optimize import Optimizer, grasp_changes, optimize
 from leafwise.runtime.search.resequence import Resequencer, Routes, event, guides
 from leafwise.runtime.search.rrt import ConstrainedRRT
+from leafwise.runtime.search.sequence import SequencedPlanner, sequence_planner
 
 DOOR = Path(__file__).resolve().parents[1] / "specs" / "door.task"
+YAW_ANY = Path(__file__).resolve().parents[1] / "bench" / "problems" / "baxter_occupied_tray_yaw_any.task"
 REGRASP_SEED = 5  # the UR5 door, seed 5: the search grasps the handle, lets go, and grasps it again
 
 
@@ -268,3 +271,21 @@ def test_a_route_made_again_keeps_the_objects_its_edges_do_not_hold(monkeypatch)
     assert resequencer._targets(grasp, start, None, ends, lambda: True) is not None
     _drifting(steer, monkeypatch, "project", lambda drift, q: None if q is None else drift(q))
     assert resequencer._targets(grasp, start, None, ends, lambda: True) is None
+
+
+def test_an_object_set_down_in_its_goal_region_and_moved_again_is_left_where_it_was_set_down(monkeypatch):
+    """baxter_occupied_tray_yaw_any, seed 3, its goal region's pose drawn as before the sequence chose one:
+    box_a's move sets it down on the table (in its region, any turn), grasps it again and takes it on to the
+    pose its search was rooted at, then box_b goes into the tray. The optimiser drops the second move, box_a
+    left where it was first set down for the rest of the plan: 2 grasps, and the plan verifies."""
+    monkeypatch.setattr(SequencedPlanner, "_region_goals", lambda self, *args: [])
+    spec = YAW_ANY
+    compiled = compile_task(str(spec), visuals=False).with_settings(seed=3, optimize=60.0)
+    result = sequence_planner(compiled.problem, compiled.settings).solve()
+    stats = result.stats["optimize"]
+    assert (stats["grasps_before"], stats["releases_before"]) == (3, 3)
+    assert (stats["grasps_after"], stats["releases_after"]) == (2, 2) == grasp_changes(result.segments)
+    assert stats["moves_dropped"] == 1
+    data = plan_to_json(compiled.problem, result, str(spec), compiled.resolved.text, 3)
+    report = verify_plan(data, compiled.problem)
+    assert report.ok, report.problems

@@ -1,14 +1,18 @@
 """The solution's discrete shortening (LA-RRT's "less actions"), after the within-leaf shortcut:
 
-1. Detours (detours.py): where the plan is twice in the same leaf of a state with a loop edge (a box picked,
+1. Needless moves (needless.py): where the plan sets objects down, picks them up again and sets them down
+   elsewhere, with nothing else moved, and the goal holds with them where they were first set down (a goal
+   region), the motions between made again in one leaf and the rest of the plan kept with them there; where
+   a check fails, the original stays.
+2. Detours (detours.py): where the plan is twice in the same leaf of a state with a loop edge (a box picked,
    put down and picked again with the same grasp; a grasp and a release achieving nothing), or in two
    leaves that differ in a symmetric grasp's turn only, the motion between made again in one leaf; where
    that fails, the original stays.
-2. Sequences: between two places in main states, where the graph has a route with fewer grasp changes than
+3. Sequences: between two places in main states, where the graph has a route with fewer grasp changes than
    the plan takes (a box put down elsewhere and picked again, a handle let go and grasped again), the route
    is made again from the first and joined to the second inside its leaf (resequence.py); where that
    fails, the original stays.
-3. Runs of loop motions in one leaf that changed are shortcut again (shortcut.py), then each segment
+4. Runs of loop motions in one leaf that changed are shortcut again (shortcut.py), then each segment
    boundary is shortcut across (crossing.py) where the two segments then take less time (the plan stops
    there).
 
@@ -32,6 +36,7 @@ from ..graph import ConstraintGraph
 from .crossing import shortcut_boundaries
 from .detours import Detours, in_leaf, plan_places
 from .leaf_connect import leaf_connect
+from .needless import NeedlessMoves
 from .problem import PlannerSettings, Problem
 from .resequence import MovedObjects, Resequencer, Routes, changes, guides, leads
 from .roadmap import Segment
@@ -41,6 +46,15 @@ from .steering import Steering
 ATTEMPTS = 16  # RRT-Connect extensions tried per detour (the straight motion first)
 CROSSINGS = 4  # straight motions tried across each segment boundary
 CAP = 1.0  # [s] the default safety cap on the optimiser's wall time
+# what each step did, in the plan's stats["optimize"]: kept counts the tries whose original stayed
+COUNTS = (
+    "moves_dropped",
+    "moves_kept",
+    "detours_removed",
+    "detours_kept",
+    "sequences_replaced",
+    "sequences_kept",
+)
 
 
 def grasp_changes(segments: list[Segment]) -> tuple[int, int]:
@@ -103,11 +117,14 @@ class Optimizer:
         self.problem, self.steer, self.rng, self.settings = problem, steer, rng, settings
         self.graph: ConstraintGraph = problem.graph
         self.deadline, self.clock = deadline, clock
-        self.counts = {"detours_removed": 0, "detours_kept": 0, "sequences_replaced": 0, "sequences_kept": 0}
+        self.counts = dict.fromkeys(COUNTS, 0)
         self.routes = Routes(problem.graph)
         self.moved = MovedObjects(problem.scene)
         self.resequencer = Resequencer(steer, problem.scene, self._along)
         self.detours = Detours(steer, self.graph, problem.scene, self._along, self.more, self.counts)
+        self.needless = NeedlessMoves(
+            steer, self.graph, problem.scene, problem.goal, self._along, self.more, self.counts
+        )
 
     def more(self) -> bool:
         """Whether the cap leaves time for another step (checked before every step of every motion, every
@@ -116,9 +133,11 @@ class Optimizer:
 
     def run(self, segments: list[Segment]) -> list[Segment]:
         done = frozenset(id(s) for s in segments)  # shortcut inside their leaves already (solution.py)
+        segments = self.needless.remove(segments)
         segments = self.detours.remove(segments, ATTEMPTS)
         segments = self.resequence(segments)
-        if self.counts["detours_removed"] or self.counts["sequences_replaced"]:  # new motions: RRT paths
+        made = ("moves_dropped", "detours_removed", "sequences_replaced")
+        if any(self.counts[k] for k in made):  # new motions: RRT paths
             iterations = self.settings.shortcut_iterations
             segments = shortcut(self.steer, self.graph, segments, self.rng, iterations, self.more, done)
         limits = timing.limits(self.problem.scene, self.problem.max_acceleration)

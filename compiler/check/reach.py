@@ -56,17 +56,17 @@ def arm_reach(scene: Scene, gripper: GripperInfo, q_start: np.ndarray, locked, s
         j = model.parents[j]
     if not chain:
         return None
-    data = model.createData()
-    pin.forwardKinematics(model, data, q_start)
-    base = data.oMi[chain[-1]].translation.copy()
+    data = scene.forest.data()
+    data.update(q_start)
+    base = data.joint_placement(chain[-1]).translation.copy()
     moving = [j for j in chain if model.names[j] not in locked]
     iq = np.array([model.joints[j].idx_q + k for j in moving for k in range(model.joints[j].nq)], dtype=int)
     iv = np.array([model.joints[j].idx_v + k for j in moving for k in range(model.joints[j].nv)], dtype=int)
     lower, upper = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
 
     def distance(q: np.ndarray) -> float:
-        pin.framesForwardKinematics(model, data, q)
-        return float(np.linalg.norm(data.oMf[fid].translation - base))
+        data.update(q)
+        return float(np.linalg.norm(data.frame_placement(fid).translation - base))
 
     rng = np.random.default_rng(seed)
     starts = []
@@ -85,16 +85,15 @@ def _climb(model, data, fid, base, q, iq, iv, lower, upper, d) -> float:
     """Gradient ascent of the frame's distance from `base` over the coordinates `iq` (velocities `iv`)."""
     alpha = 0.5
     for _ in range(STEPS):
-        pin.computeJointJacobians(model, data, q)
-        pin.framesForwardKinematics(model, data, q)
-        J = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)[:3, iv]
-        p = data.oMf[fid].translation - base
+        data.update(q, jacobians=True)
+        J = data.frame_jacobian(fid, pin.LOCAL_WORLD_ALIGNED)[:3, iv]
+        p = data.frame_placement(fid).translation - base
         grad = np.zeros(model.nv)
         grad[iv] = J.T @ (p / max(np.linalg.norm(p), 1e-12))
         trial = pin.integrate(model, q, alpha * grad)
         trial[iq] = np.clip(trial[iq], lower, upper)
-        pin.framesForwardKinematics(model, data, trial)
-        dt = float(np.linalg.norm(data.oMf[fid].translation - base))
+        data.update(trial)
+        dt = float(np.linalg.norm(data.frame_placement(fid).translation - base))
         if dt > d:
             q, d, alpha = trial, dt, alpha * 1.5
         else:
@@ -111,14 +110,14 @@ def check_reach(facts: Facts) -> None:
     reaches: dict[str, Reach | None] = {}
     handles = {h.name: h for h in spec.handles}
     grippers = {g.name: g for g in spec.grippers}
-    data = scene.model.createData()
+    data = scene.forest.data()
     regions = {r.object for r in facts.regions}  # no one spot to reach at the goal
     for obj in facts.moved():
         pairs = [(grippers[g], handles[h]) for g, h in spec.allowed if handles[h].object == obj]
         for block, q in (("scene", q_start), ("goal", template)):
             if not _fixed_in_world(scene, resolved, obj, block) or (block == "goal" and obj in regions):
                 continue
-            pin.framesForwardKinematics(scene.model, data, q)
+            data.update(q)
             misses = []  # (beyond the reach, distance, reach, handle) of each pair out of reach
             for gripper, handle in pairs:
                 if gripper.name not in reaches:
@@ -126,7 +125,11 @@ def check_reach(facts: Facts) -> None:
                 reach = reaches[gripper.name]
                 if reach is None or not all(handle.mask[:3]):  # not bounded: may reach it
                     break
-                d = float(np.linalg.norm(data.oMf[scene.frame_id(handle.frame)].translation - reach.base))
+                d = float(
+                    np.linalg.norm(
+                        data.frame_placement(scene.frame_id(handle.frame)).translation - reach.base
+                    )
+                )
                 if d <= reach.radius + MARGIN + abs(handle.offset):
                     break
                 misses.append((d - reach.radius, d, reach, handle.name))

@@ -19,7 +19,7 @@ class Configurations:
 
     def __init__(self, kinematics: Scene):
         self.scene, self.model = kinematics, kinematics.model
-        self.data = self.model.createData()
+        self.data = kinematics.forest.data()
 
     def coordinates(self, joint: str) -> slice:
         j = self.model.joints[self.scene.joint_id(joint)]
@@ -37,8 +37,8 @@ class Configurations:
 
     def rest(self, q: np.ndarray, rest: Rest) -> None:
         """Put the object's root so its contact face lies on the surface at (x, y, yaw)."""
-        pin.framesForwardKinematics(self.model, self.data, q)
-        surface = self.data.oMf[self.scene.frame_id(rest.frame)]
+        self.data.update(q)
+        surface = self.data.frame_placement(self.scene.frame_id(rest.frame))
         target = pin.SE3(pin.utils.rotate("z", rest.yaw), np.array([rest.x, rest.y, 0.0]))
         contact = self.model.frames[self.scene.frame_id(rest.contact)].placement  # in the root joint
         q[self.coordinates(rest.root)] = pin.SE3ToXYZQUAT(surface * target * _FLIP * contact.inverse())

@@ -4,7 +4,6 @@ where the scene puts them, the fixed robots' bases and where the mobile bases st
 from __future__ import annotations
 
 import numpy as np
-import pinocchio as pin
 
 from leafwise.runtime.model.scene import Scene
 
@@ -26,13 +25,12 @@ def moving_roots(kinematics: Scene):
 def bounds(kinematics: Scene, q: np.ndarray, goal: np.ndarray, surfaces: dict[str, Surface]) -> dict:
     """Root joint name → (lower, upper) coordinates: translations in the workspace of the start `q` (the
     mobile bases at `goal` too), rotation coordinates in [-1, 1]."""
-    model = kinematics.model
-    data = model.createData()
-    pin.framesForwardKinematics(model, data, q)
+    data = kinematics.forest.data()
+    data.update(q)
     roots = moving_roots(kinematics)
     moving = {spec.name for spec, _, _ in roots}
     points = [
-        data.oMf[kinematics.frame_id(s.frame)].act(np.array([x, y, 0.0]))
+        data.frame_placement(kinematics.frame_id(s.frame)).act(np.array([x, y, 0.0]))
         for s in surfaces.values()
         if s.owner not in moving  # not a free object's own faces (placed later) nor a mobile base's
         for x, y in s.polygon

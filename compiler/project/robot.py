@@ -22,7 +22,7 @@ def global_constraints(
     constraints: tuple[RobotWide, ...], scene: Scene, q_start: np.ndarray
 ) -> tuple[Constraint, ...]:
     """One runtime constraint per `constraints:` entry of every robot, its right-hand side read at q_start."""
-    kin = Kinematics(scene.model)
+    kin = Kinematics(scene.model, scene.forest)
     kin.update(q_start, jacobians=True)
     out: list[Constraint] = []
     for c in constraints:
@@ -50,7 +50,7 @@ def _frame_id(scene: Scene, name: str | None) -> int:
 def locked_joints(scene: Scene, joints, q_start: np.ndarray) -> tuple[LockedJoint, ...]:
     """A fixed LockedJoint per joint the task locks (`lock baxter.head_pan`, prefixed names), at its start
     value, in configuration order."""
-    kin = Kinematics(scene.model)
+    kin = Kinematics(scene.model, scene.forest)
     kin.update(q_start, jacobians=False)
     out = []
     for jid in sorted(scene.joint_id(j) for j in joints):

@@ -9,32 +9,38 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
+from ..model.forest import Forest
+
 
 class Kinematics:
-    """Forward kinematics and frame Jacobians of one configuration, computed once for every constraint."""
+    """Forward kinematics and frame Jacobians of one configuration, computed once for every constraint: on the
+    model's forest (model/forest.py), a large model tree by tree, each tree when a constraint first reads one
+    of its frames (no pinocchio Data of a composite, whose size grows as nv³), a small one whole, as one
+    Data. `forest`: the model's, shared (a scene's), else made."""
 
-    def __init__(self, model: pin.Model):
+    def __init__(self, model: pin.Model, forest: Forest | None = None):
         self.model = model
-        self.data = model.createData()
+        self.forest = forest if forest is not None else Forest(model)
+        self.data = self.forest.data()
+        # the reads bound once (no Python call between a constraint and pinocchio when the model is unsplit)
+        self.placement = self.data.frame_placement
+        self.local_jacobian = self.data.local_jacobian
         self.q: np.ndarray | None = None
         self._jacobians = False
         self.memo: dict = {}
 
     def update(self, q: np.ndarray, jacobians: bool) -> None:
-        if jacobians:
-            pin.computeJointJacobians(self.model, self.data, q)  # also forward kinematics
-        else:
-            pin.forwardKinematics(self.model, self.data, q)
-        pin.updateFramePlacements(self.model, self.data)
+        self.data.update(q, jacobians)
         self.q, self._jacobians = q, jacobians
         self.memo: dict = {}  # results shared by constraints at this configuration (a placement and its complement)
 
     def placement(self, frame: int) -> pin.SE3:
-        return self.data.oMf[frame]
+        """The world placement of `frame` (bound to the forest's read in __init__)."""
+        return self.data.frame_placement(frame)
 
     def local_jacobian(self, frame: int) -> np.ndarray:
-        """Body Jacobian (6, nv) of `frame`: [linear; angular] velocity in the frame itself."""
-        return pin.getFrameJacobian(self.model, self.data, frame, pin.LOCAL)
+        """Body Jacobian (6, nv) of `frame`: [linear; angular] velocity in the frame itself (bound likewise)."""
+        return self.data.local_jacobian(frame)
 
 
 class Constraint(ABC):

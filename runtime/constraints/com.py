@@ -29,8 +29,7 @@ class CenterOfMass(Constraint):
         self.model, self.root_joint, self.frame = model, root_joint, frame
 
     def value_and_jacobian(self, kin: Kinematics) -> tuple[np.ndarray, np.ndarray]:
-        jc = pin.jacobianSubtreeCenterOfMass(self.model, kin.data, kin.q, self.root_joint)  # (3, nv) world
-        c = kin.data.com[self.root_joint]
+        c, jc = kin.data.subtree_com(self.root_joint)  # (3,) [m] and (3, nv), in the world
         if self.frame == 0:
             return c[self.rows].copy(), jc[self.rows]
         f = kin.placement(self.frame)

@@ -11,6 +11,7 @@ import pinocchio as pin
 from leafwise.errors import UnknownName
 
 from .collision_pairs import PairReport, apply_policy
+from .forest import Forest
 from .urdf import load_checked
 
 IDENTITY_POSE = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
@@ -167,6 +168,7 @@ class Scene:
             model, coll = pin.appendModel(previous, m, coll, c, 0, placement)
             _, vis = pin.appendModel(previous, m, vis, v, 0, placement)
         self.model, self.collision, self.visual = model, coll, vis
+        self._forest: Forest | None = None
         for f in frames:
             self.add_frame(f)
         if bounds:
@@ -175,13 +177,22 @@ class Scene:
                 j = self.model.joints[self.joint_id(name)]
                 lower[j.idx_q : j.idx_q + j.nq], upper[j.idx_q : j.idx_q + j.nq] = lo, hi
             self.model.lowerPositionLimit, self.model.upperPositionLimit = lower, upper
-        self.data = self.model.createData()
+
+    @property
+    def forest(self) -> Forest:
+        """The model's kinematics tree by tree (forest.py), made at the first use, after every frame is added;
+        a consumer takes its own Datas with `forest.data()`. No Data of the composite model is made: its size
+        grows as nv³."""
+        if self._forest is None:
+            self._forest = Forest(self.model)
+        return self._forest
 
     # -- construction helpers ------------------------------------------------------------------------------
     def add_frame(self, f: FrameSpec) -> int:
         parent = self.frame_id(f.parent)
         pf = self.model.frames[parent]
         placement = pf.placement * pose_to_se3(f.pose)
+        self._forest = None  # made again with the new frame
         return self.model.addFrame(
             pin.Frame(f.name, pf.parentJoint, parent, placement, pin.FrameType.OP_FRAME)
         )

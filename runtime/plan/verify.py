@@ -31,7 +31,7 @@ class _Verifier:
     def __init__(self, problem: Problem, problems: Problems):
         self.problem, self.problems = problem, problems
         self.model = problem.scene.model
-        self.kin = Kinematics(self.model)
+        self.kin = Kinematics(self.model, problem.scene.forest)
         self.task = TaskChecks(problem, problems)
         self.supports = Supports(problem)
         self.objects = object_joints(problem.scene)
@@ -68,7 +68,6 @@ class _Verifier:
 
     def segment(self, i: int, edge, qs: np.ndarray) -> None:
         where = f"segment {i} ({edge.name})"
-        gd = self.contacts.geometry_data(edge.allowed_contacts)
         grasps = [self.contacts.grasp_frames(g) for g in edge.grasps]
         held = {g.object for g in edge.grasps}
         resting = [n for n in self.supports.objects() if n not in held]
@@ -81,7 +80,7 @@ class _Verifier:
             if k:
                 self.coordinates.continuity(at, qs[k - 1], q)
             self.kin.update(q, jacobians=False)
-            self.contacts.collisions(at, gd)
+            self.contacts.collisions(at, q, edge.allowed_contacts)
             self.contacts.grasps(at, grasps)
             self.coordinates.kept_locked(at, q)
             for message in self.supports.problems(self.kin, resting, held):

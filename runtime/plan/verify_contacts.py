@@ -14,34 +14,25 @@ from .verify_report import Problems
 
 
 class ContactChecks:
-    """Collision and grasp checks at the kinematics' configuration; `checked` counts them."""
+    """Collision checks at a configuration and grasp checks at the kinematics' one; `checked` counts them."""
 
     def __init__(self, scene: Scene, kin: Kinematics, problems: Problems, checked: dict[str, int]):
         self.model, self.geom, self.kin = scene.model, scene.collision, kin
         self.problems, self.checked = problems, checked
-        self._checker = CollisionChecker(scene)  # its GeometryData per allowed set: the planner's rule
+        self._checker = CollisionChecker(scene)  # the planner's rule, from the same code
 
-    def geometry_data(self, allowed: frozenset) -> pin.GeometryData:
-        """Every pair active: those allowed to touch collide only beyond CONTACT_DEPTH, the others at any
-        overlap (the planner's collision checker's rule, from the same code)."""
-        return self._checker.geometry_data(allowed)
-
-    def collisions(self, at: str, gd: pin.GeometryData) -> None:
-        """Every colliding pair at the kinematics' configuration (frames already placed)."""
-        pin.updateGeometryPlacements(self.model, self.kin.data, self.geom, gd)
-        pin.computeCollisions(self.geom, gd, False)
+    def collisions(self, at: str, q: np.ndarray, allowed: frozenset) -> None:
+        """Every colliding pair at q: those allowed to touch collide only beyond CONTACT_DEPTH, the others at
+        any overlap (the planner's collision checker's rule)."""
         self.checked["collision_checks"] += 1
-        for k, res in enumerate(gd.collisionResults):
-            if res.isCollision():
-                cp = self.geom.collisionPairs[k]
-                a, b = self.geom.geometryObjects[cp.first].name, self.geom.geometryObjects[cp.second].name
-                if gd.collisionRequests[k].security_margin < 0:
-                    self.problems.add(
-                        "penetration",
-                        f"{at}: {a!r} and {b!r} may touch but overlap by more than {CONTACT_DEPTH} m",
-                    )
-                else:
-                    self.problems.add("collision", f"{at}: {a!r} and {b!r} collide")
+        for a, b, may_touch in self._checker.collisions(q, allowed):
+            if may_touch:
+                self.problems.add(
+                    "penetration",
+                    f"{at}: {a!r} and {b!r} may touch but overlap by more than {CONTACT_DEPTH} m",
+                )
+            else:
+                self.problems.add("collision", f"{at}: {a!r} and {b!r} collide")
 
     def grasp_frames(self, grasp):
         name = f"{grasp.gripper} grasps {grasp.handle}"
@@ -55,9 +46,9 @@ class ContactChecks:
         )
 
     def grasps(self, at: str, grasps: list) -> None:
-        data = self.kin.data
+        kin = self.kin
         for name, gf, gp, hf, hp, mask in grasps:
-            error = pin.log6((data.oMf[gf] * gp).actInv(data.oMf[hf] * hp)).vector[mask]
+            error = pin.log6((kin.placement(gf) * gp).actInv(kin.placement(hf) * hp)).vector[mask]
             self.checked["grasp_checks"] += 1
             if error.size and float(np.max(np.abs(error))) > GRASP_TOL:
                 self.problems.add(

@@ -47,7 +47,7 @@ class TaskChecks:
     def constraint_set(self, constraints) -> ConstraintSet:
         key = tuple(id(c) for c in constraints)
         if key not in self._sets:
-            self._kin = self._kin or Kinematics(self.model)
+            self._kin = self._kin or Kinematics(self.model, self.problem.scene.forest)
             self._sets[key] = ConstraintSet(self._kin, constraints, explicit=False)
         return self._sets[key]
 

@@ -25,7 +25,7 @@ class World:
 
     def __init__(self, problem):
         self.scene, self.model = problem.scene, problem.scene.model
-        self.data = self.model.createData()
+        self.data = self.scene.forest.data()  # no Data of the composite model (forest.py)
         self.geometry_data = pin.GeometryData(self.scene.collision)
         self.ee_frame, self.ee_offset = end_effector(problem)
         kinds = {s.name: s.kind for s in self.scene.specs}
@@ -39,12 +39,12 @@ class World:
 
     def placements(self, q: np.ndarray) -> list[pin.SE3]:
         """The drawn geometries' placements at q (copies)."""
-        pin.updateGeometryPlacements(self.model, self.data, self.scene.collision, self.geometry_data, q)
+        self._place(q)
         return [pin.SE3(self.geometry_data.oMg[k]) for k in self.indices]
 
     def poses(self, q: np.ndarray, which: list[int] | None = None) -> Poses:
         """The poses of the drawn geometries at q (of those in `which` only, when given)."""
-        pin.updateGeometryPlacements(self.model, self.data, self.scene.collision, self.geometry_data, q)
+        self._place(q)
         oMg = self.geometry_data.oMg
         indices = self.indices if which is None else [self.indices[i] for i in which]
         xyzquat = np.array([pin.SE3ToXYZQUAT(oMg[k]) for k in indices]).reshape(-1, 7)
@@ -66,11 +66,12 @@ class World:
         turned = 1 - np.abs(np.sum(end.quaternions * start.quaternions, axis=1)) > MOVED**2
         return [i for i, a, t in zip(objects, apart, turned, strict=True) if a or t]
 
+    def _place(self, q: np.ndarray) -> None:
+        self.data.place_geometry(self.scene.collision, self.geometry_data, q)
+
     def ee_position(self, q: np.ndarray) -> np.ndarray:
-        pin.forwardKinematics(self.model, self.data, q)
-        return (
-            pin.updateFramePlacement(self.model, self.data, self.ee_frame) * self.ee_offset
-        ).translation.copy()
+        self.data.update(q)
+        return (self.data.frame_placement(self.ee_frame) * self.ee_offset).translation.copy()
 
     def plan(self, segments) -> dict:
         """The solution, one step per configuration: the moving geometries' poses (k, n_moving, 3 and 4),

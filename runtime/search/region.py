@@ -11,6 +11,7 @@ import pinocchio as pin
 
 from ..constraints.polygon import ConvexPolygon
 from ..constraints.surface import FLIP
+from ..model.forest import frame_placements
 
 REGION_TOL = 1e-4  # [m or rad] how far outside its region a verified final pose may be (projection noise)
 
@@ -47,9 +48,8 @@ class RestRegion:
             yaw = self.yaw + float(rng.uniform(-1.0, 1.0)) * self.yaw_tolerance
         else:
             yaw = self.yaw
-        data = model.createData()
-        pin.framesForwardKinematics(model, data, q)
-        target = data.oMf[self.frame] * pin.SE3(pin.utils.rotate("z", yaw), np.array([x, y, 0.0]))
+        (surface,) = frame_placements(model, q, (self.frame,))
+        target = surface * pin.SE3(pin.utils.rotate("z", yaw), np.array([x, y, 0.0]))
         contact = model.frames[self.contact].placement  # in the root joint
         q[self.coordinates(model)] = pin.SE3ToXYZQUAT(target * FLIP * contact.inverse())
 
@@ -71,9 +71,8 @@ class RestRegion:
 
     def where(self, model: pin.Model, q: np.ndarray) -> tuple[float, float, float]:
         """(x [m], y [m], yaw [rad]) of the object's contact in the surface frame at q."""
-        data = model.createData()
-        pin.framesForwardKinematics(model, data, q)
-        m = data.oMf[self.frame].actInv(data.oMf[self.contact] * FLIP)
+        surface, contact = frame_placements(model, q, (self.frame, self.contact))
+        m = surface.actInv(contact * FLIP)
         return (
             float(m.translation[0]),
             float(m.translation[1]),

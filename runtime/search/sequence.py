@@ -176,8 +176,6 @@ class SequencedPlanner:
         # moves' searches, on parts of the graph, then find their constraint sets and broadphases built
         self.rng = np.random.default_rng(settings.seed)  # buffer poses, then the polishing's draws
         self._region_rng = np.random.default_rng((settings.seed, 1))  # the draws in goal regions
-        self.data = self.model.createData()
-        self.geometry_data = pin.GeometryData(problem.scene.collision)
         self.start = ProjectionStart(problem.scene)
         locked = np.zeros(self.model.nq, dtype=bool)
         for at in problem.graph.locked_coordinates():
@@ -744,9 +742,7 @@ class SequencedPlanner:
         """The least distance between the geometries of `placed` and of the objects `others` at q (negative:
         they penetrate; inf: no others)."""
         collision = self.problem.scene.collision
-        pin.framesForwardKinematics(self.model, self.data, q)
-        pin.updateGeometryPlacements(self.model, self.data, collision, self.geometry_data)
-        placement = self.geometry_data.oMg
+        placement = self.checker.placements(q).oMg
         request, best = coal.DistanceRequest(), math.inf
         for i in placed.geometries:
             gi, mi = collision.geometryObjects[i].geometry, _transform(placement[i])

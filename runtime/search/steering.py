@@ -23,7 +23,7 @@ class Steering:
 
     def __init__(self, model: pin.Model, checker: CollisionChecker, solver: SolverSettings | None = None):
         self.model = model
-        self.kin = Kinematics(model)
+        self.kin = Kinematics(model, checker.scene.forest)
         self.checker = checker
         self.solver = solver or SolverSettings()
         self._sets: dict[tuple[int, ...], ConstraintSet] = {}

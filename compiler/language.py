@@ -10,10 +10,11 @@ from dataclasses import dataclass, replace
 from leafwise.runtime.search.problem import PlannerSettings
 
 MAX_STATEMENTS = 1000  # in one block; the examples' largest has 40
-# models a task imports (instances `as` included); the examples' largest has 6, the benchmarks' 11. The
-# composite model's memory grows as a power of the count (`plan check` of a UR5 and N boxes, peak:
-# N = 20, 256 MB; 30, 0.56 GB; 40, 1.1 GB; 50, 2 GB; 100, 15 GB; 300, MemoryError)
-MAX_MODELS = 32
+# models a task imports (instances `as` included); the examples' largest has 6, the benchmarks' 11. Measured
+# (`plan check` of a UR5, a table and N boxes, peak memory): N = 100, 188 MB, 3.6 s; 200, 353 MB, 8.8 s; `plan`
+# of them 505 MB and 480 MB. Until the composite model's pinocchio Data went (runtime/model/forest.py), memory
+# grew as nv³: N = 40 took 2 GB, 100 took 15 GB
+MAX_MODELS = 200
 MAX_LENGTH = 1e4  # [m] positions and lengths of a task or an affordance file: metres across, never kilometres
 LENGTH_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
 ANGLE_UNITS = {"rad": 1.0, "deg": math.pi / 180.0}

@@ -104,8 +104,8 @@ TASK_KINDS = {
     "unknown_escape_in_an_import": sub(r'"affordances/', r'"affordances/\\n'),
     "backslash_in_an_import_path": sub(r'"affordances/', r'"affordances\\\\'),
     "url_import": sub(r'"affordances/(\w+)\.yaml"', r'"https://example.com/\1.yaml"'),
-    "imports_of_40_models": sub(
-        r'"affordances/box\.yaml"', ", ".join(f'"affordances/box.yaml" as box{i}' for i in range(40))
+    "imports_of_201_models": sub(
+        r'"affordances/box\.yaml"', ", ".join(f'"affordances/box.yaml" as box{i}' for i in range(201))
     ),
 }
 

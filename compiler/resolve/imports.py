@@ -42,7 +42,7 @@ def load_imports(imports: tuple[st.Import, ...], task_path: str) -> dict[str, Lo
             raise CompileError(
                 f"a task imports at most {MAX_MODELS} models: this is model {len(files)}",
                 imp.span,
-                "the composite model's memory grows faster than the number of models; "
+                "every model adds collision pairs with all the others; "
                 "split the task, or merge fixed objects into one URDF",
             )
         if path not in read:

@@ -70,8 +70,13 @@ def _task(robots: list[tuple[str, str]], spots: list[tuple[float, float]], free:
     goal = [f"    box0 on table.top at ({free[0]:g}, {free[1]:g})"] + [
         f"    {name} free" for name, _ in robots
     ]
+    return _written("a large constraint graph to compile", imports, scene, goal)
+
+
+def _written(what: str, imports: list[str], scene: list[str], goal: list[str]) -> str:
+    """A task's text: its comment, imports, scene and goal statements."""
     return (
-        "# Written by bench/compile_scale.py: a large constraint graph to compile.\n"
+        f"# Written by bench/compile_scale.py: {what}.\n"
         + "".join(f"import {i}\n" for i in imports)
         + "\nscene {\n"
         + "\n".join(scene)
@@ -88,13 +93,8 @@ def ur5_boxes(n: int) -> str:
     imports = [f'"{SPECS / "ur5.yaml"}"', f'"{SPECS / "table.yaml"}"']
     imports += [f'"{SPECS / "box.yaml"}" as box{i}' for i in range(n)]
     scene = [UR5_SCENE] + [f"    box{i} on table.top at ({x:.2f}, {y:.2f})" for i, (x, y) in enumerate(spots)]
-    return (
-        "# Written by bench/compile_scale.py: many models in one task.\n"
-        + "".join(f"import {i}\n" for i in imports)
-        + "\nscene {\n"
-        + "\n".join(scene)
-        + "\n}\n\ngoal {\n    box0 on table.top at (-0.1, 0.25)\n    ur5 free\n}\n"
-    )
+    goal = ["    box0 on table.top at (-0.1, 0.25)", "    ur5 free"]
+    return _written("many models in one task", imports, scene, goal)
 
 
 def tasks() -> dict[str, str]:

@@ -62,29 +62,25 @@ def _off(scene: Scene, frame_name: str, owner: str) -> float | None:
     in_joint, geometries = _frame_and_geometries(scene, frame_name, owner)
     if not geometries:
         return None
-    probe, at = coal.Sphere(PROBE_RADIUS), coal.Transform3s(np.eye(3), in_joint.translation)
-    nearest = (
-        min(
-            coal.distance(probe, at, g.geometry, _transform(g), coal.DistanceRequest(), coal.DistanceResult())
-            for g in geometries
-        )
-        + PROBE_RADIUS
-    )
+    centre = in_joint.translation
+    nearest = _distance(centre, geometries)
     if nearest > OFF:
         return nearest
-    solid = [g for g in geometries if not isinstance(g.geometry, coal.BVHModelBase)]
-    if nearest < -OFF and solid and _depth(in_joint.translation, solid) < -OFF:
-        return _depth(in_joint.translation, solid)
-    return None
+    solid = [
+        g for g in geometries if not isinstance(g.geometry, coal.BVHModelBase)
+    ]  # a mesh's inside: untold
+    depth = _distance(centre, solid) if solid and nearest < -OFF else 0.0
+    return depth if depth < -OFF else None
 
 
-def _depth(point: np.ndarray, solids) -> float:
-    """The signed distance from `point` to the union of solid primitives (negative inside)."""
+def _distance(point: np.ndarray, geometries) -> float:
+    """The signed distance [m] from `point` to the nearest of `geometries` (negative inside a primitive)."""
     probe, at = coal.Sphere(PROBE_RADIUS), coal.Transform3s(np.eye(3), point)
+    request = coal.DistanceRequest()
     return (
         min(
-            coal.distance(probe, at, g.geometry, _transform(g), coal.DistanceRequest(), coal.DistanceResult())
-            for g in solids
+            coal.distance(probe, at, g.geometry, _transform(g), request, coal.DistanceResult())
+            for g in geometries
         )
         + PROBE_RADIUS
     )
@@ -106,13 +102,5 @@ def _transform(g) -> coal.Transform3s:
 
 
 def _inside(point: np.ndarray, geometries) -> bool:
-    probe, at = coal.Sphere(PROBE_RADIUS), coal.Transform3s(np.eye(3), point)
-    for g in geometries:
-        if isinstance(g.geometry, coal.BVHModelBase):
-            continue  # a mesh's inside is not told
-        if (
-            coal.distance(probe, at, g.geometry, _transform(g), coal.DistanceRequest(), coal.DistanceResult())
-            < 0.0
-        ):
-            return True
-    return False
+    solid = [g for g in geometries if not isinstance(g.geometry, coal.BVHModelBase)]  # a mesh's: untold
+    return bool(solid) and _distance(point, solid) - PROBE_RADIUS < 0.0

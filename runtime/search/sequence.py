@@ -430,10 +430,7 @@ class SequencedPlanner:
             placed.region.draw(self.model, test, self._region_rng)
             if not self.checker.free(test, there.allowed_contacts):
                 continue
-            ahead = test.copy()
-            for o in going:
-                ahead[o.at] = o.pose
-            clearance = min(self._clearance(test, placed, standing), self._clearance(ahead, placed, going))
+            clearance = self._clear_of(test, placed, standing, going)
             if clearance > 0.0:
                 distance = float(np.linalg.norm(test[placed.at][:3] - here))
                 scored.append((clearance < CLEARANCE, distance, k, test))
@@ -632,10 +629,7 @@ class SequencedPlanner:
             region.draw(self.model, test, self.rng)
             if not self.checker.free(test, state.allowed_contacts):
                 continue
-            ahead = test.copy()
-            for o in going:
-                ahead[o.at] = o.pose
-            clearance = min(self._clearance(test, placed, standing), self._clearance(ahead, placed, going))
+            clearance = self._clear_of(test, placed, standing, going)
             if clearance <= 0.0:
                 continue
             xyz = test[placed.at][:3]
@@ -737,6 +731,14 @@ class SequencedPlanner:
         if graph is None:
             graph = self._graphs[key] = holding_only(self.problem.graph, placed.name, keep, rests)
         return graph
+
+    def _clear_of(self, test: np.ndarray, placed: Placed, standing, going) -> float:
+        """The clearance [m] of `placed` as `test` poses it from the objects `standing` where they stand and
+        from those `going` at their goal poses (a buffer pose, a pose of a goal region)."""
+        ahead = test.copy()
+        for o in going:
+            ahead[o.at] = o.pose
+        return min(self._clearance(test, placed, standing), self._clearance(ahead, placed, going))
 
     def _clearance(self, q: np.ndarray, placed: Placed, others) -> float:
         """The least distance between the geometries of `placed` and of the objects `others` at q (negative:
